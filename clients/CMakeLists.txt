@@ -1,0 +1,1 @@
+# clients: nothing to build yet (see README.md in this folder).

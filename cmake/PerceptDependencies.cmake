@@ -1,0 +1,27 @@
+# Every third-party dependency, found as an imported target. All of them are
+# Debian 12 packages that scripts/bootstrap installs.
+find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS system program_options)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs objdetect ml videoio)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Protobuf 3.21 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(libserialport REQUIRED IMPORTED_TARGET libserialport)
+if(PERCEPT_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(PERCEPT_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+# OpenCV's config exports plain library names; wrap them in one target.
+add_library(percept_opencv INTERFACE)
+target_include_directories(percept_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(percept_opencv INTERFACE ${OpenCV_LIBS})
+
+# yaml-cpp 0.7 on Debian exports the target "yaml-cpp".
+if(NOT TARGET yaml-cpp AND TARGET yaml-cpp::yaml-cpp)
+  add_library(yaml-cpp ALIAS yaml-cpp::yaml-cpp)
+endif()

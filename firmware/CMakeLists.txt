@@ -1,0 +1,1 @@
+# firmware: nothing to build yet (see README.md in this folder).

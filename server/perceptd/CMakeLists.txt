@@ -1,0 +1,12 @@
+# perceptd: the perception service.
+add_library(percept_service STATIC config.cpp service.cpp)
+target_include_directories(percept_service PUBLIC ${PROJECT_SOURCE_DIR}/server)
+target_link_libraries(percept_service
+  PUBLIC percept_settings percept_time Boost::boost Threads::Threads
+  PRIVATE percept_logging percept_version percept_warnings)
+
+add_executable(perceptd main.cpp)
+target_link_libraries(perceptd PRIVATE percept_service percept_cli percept_logging
+                      percept_version percept_warnings)
+install(TARGETS perceptd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES perceptd.yaml DESTINATION ${PERCEPT_DATA_INSTALL_DIR})

@@ -1,0 +1,51 @@
+// perceptd: the perception service (see README.md).
+
+#include <exception>
+#include <iostream>
+
+#include <spdlog/spdlog.h>
+
+#include "cli/standard_options.hpp"
+#include "logging/logging.hpp"
+#include "perceptd/config.hpp"
+#include "perceptd/service.hpp"
+#include "version/version.hpp"
+
+namespace po = boost::program_options;
+using namespace percept;
+
+int main(int argc, char** argv) {
+  perceptd::Config config;
+  settings::Registry registry;
+  config.register_all(registry);
+
+  cli::StandardOptions standard;
+  double duration_s = 0;
+  po::options_description desc("Options");
+  cli::add_standard_options(desc, standard);
+  desc.add_options()("duration", po::value(&duration_s)->default_value(0.0)->value_name("SECONDS"),
+                     "stop after this many seconds; 0 runs until SIGINT or SIGTERM");
+
+  po::variables_map vm;
+  if (auto code = cli::parse(argc, argv, "perceptd",
+                             "Real-time perception service for small soccer robots: reads the\n"
+                             "camera and the IR/pan-tilt firmware, finds ball, robots and goals,\n"
+                             "and streams one frame of objects per image to its clients.",
+                             desc, standard, registry, vm)) {
+    return *code;
+  }
+
+  try {
+    setup_logging("perceptd", config.log_level);
+    spdlog::info("start version={} config={}", kVersion,
+                 standard.config_path.empty() ? "(defaults)" : standard.config_path);
+    perceptd::Service service(config);
+    const auto stats = service.run(duration_s);
+    spdlog::info("exit uptime_s={:.2f} status_lines={}", static_cast<double>(stats.uptime_us) / 1e6,
+                 stats.status_lines);
+  } catch (const std::exception& e) {
+    std::cerr << "perceptd: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

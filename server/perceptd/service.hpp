@@ -1,0 +1,29 @@
+#pragma once
+// Service: perceptd's event loop. It owns the Asio context that the network
+// side will run on, stops cleanly on SIGINT/SIGTERM or after a set duration,
+// and logs a status line at a fixed interval. Pipeline stages (link, camera,
+// vision, fusion, network) attach to it as their issues land.
+
+#include <cstdint>
+
+#include "perceptd/config.hpp"
+#include "time/monotonic.hpp"
+
+namespace percept::perceptd {
+
+struct RunStats {
+  std::uint64_t status_lines = 0;
+  Micros uptime_us = 0;
+};
+
+class Service {
+ public:
+  explicit Service(const Config& config) : config_(config) {}
+  // Runs until a signal arrives or `duration_s` (> 0) has passed.
+  RunStats run(double duration_s);
+
+ private:
+  const Config& config_;
+};
+
+}  // namespace percept::perceptd

@@ -1,0 +1,1 @@
+# sim: nothing to build yet (see README.md in this folder).

@@ -1,0 +1,5 @@
+add_subdirectory(unit)
+add_subdirectory(integration)
+if(PERCEPT_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
