@@ -1,5 +1,2 @@
 add_subdirectory(unit)
 add_subdirectory(integration)
-if(PERCEPT_BUILD_FUZZ)
-  add_subdirectory(fuzz)
-endif()

@@ -133,14 +133,9 @@ void Registry::set(std::string_view assignment) {
   }
   const std::string key(assignment.substr(0, eq));
   const std::string value(assignment.substr(eq + 1));
-  YAML::Node node;
-  try {
-    node = YAML::Load(value);
-  } catch (const YAML::Exception&) {
-    node = YAML::Node(value);
-  }
-  if (node.IsNull()) node = YAML::Node(value);
-  apply(key, node, "--set " + key);
+  // The value is taken as one scalar, exactly as typed (no YAML parsing, so
+  // "a: b" or "[x]" stay strings).
+  apply(key, YAML::Node(value), "--set " + key);
 }
 
 std::vector<std::string> Registry::keys() const {

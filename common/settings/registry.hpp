@@ -37,7 +37,7 @@ class Registry {
 
   void load_file(const std::string& path);
   void load_string(const std::string& yaml, const std::string& origin = "<string>");
-  // "key=value", value in YAML scalar syntax.
+  // "key=value"; the value is one scalar, as typed.
   void set(std::string_view assignment);
 
   std::string to_yaml() const;

@@ -1,1 +1,15 @@
-
+# Unit tests: one executable, every test registered with ctest by name.
+include(GoogleTest)
+add_executable(percept_unit_tests
+  sexp_reader_test.cpp
+  sexp_writer_test.cpp
+  frame_text_test.cpp
+  frame_proto_test.cpp
+  delimited_test.cpp
+  settings_test.cpp)
+target_link_libraries(percept_unit_tests PRIVATE
+  percept_sexp percept_frame_text percept_delimited percept_settings percept_testsupport
+  percept_service GTest::gtest_main GTest::gmock percept_warnings)
+target_compile_definitions(percept_unit_tests PRIVATE
+  PERCEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(percept_unit_tests DISCOVERY_TIMEOUT 30)
