@@ -1,1 +1,14 @@
+# Integration tests: real processes.
 
+# Frames written by our codec, read by an independent reader (GNU Guile).
+add_executable(frame_text_sample frame_text_sample.cpp)
+target_link_libraries(frame_text_sample PRIVATE percept_frame_text percept_testsupport percept_warnings)
+find_program(GUILE_EXECUTABLE NAMES guile-3.0 guile REQUIRED)
+add_test(NAME GuileReadsOurFrameText
+  COMMAND sh -c "\"$<TARGET_FILE:frame_text_sample>\" 400 | \"${GUILE_EXECUTABLE}\" --no-auto-compile -s \"${CMAKE_CURRENT_SOURCE_DIR}/read_frames.scm\" 400")
+
+# perceptd as a process: its --help, --version, --print-config and a short run.
+add_test(NAME PerceptdRunsAndStops
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/perceptd_smoke.sh" "$<TARGET_FILE:perceptd>"
+          "${PROJECT_SOURCE_DIR}/server/perceptd/perceptd.yaml")
+set_tests_properties(PerceptdRunsAndStops PROPERTIES TIMEOUT 30)
