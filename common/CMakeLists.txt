@@ -1,6 +1,7 @@
 add_subdirectory(error)
 add_subdirectory(time)
 add_subdirectory(sexp)
+add_subdirectory(link)
 add_subdirectory(delimited)
 add_subdirectory(frame_text)
 add_subdirectory(settings)
