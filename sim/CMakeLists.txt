@@ -1,1 +1,3 @@
-# sim: nothing to build yet (see README.md in this folder).
+add_subdirectory(ir)
+add_subdirectory(pty)
+add_subdirectory(avrsim)
