@@ -1,1 +1,2 @@
+add_subdirectory(link)
 add_subdirectory(perceptd)

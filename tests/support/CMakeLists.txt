@@ -3,3 +3,9 @@
 add_library(percept_testsupport STATIC random_frame.cpp)
 target_include_directories(percept_testsupport PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(percept_testsupport PUBLIC percept_proto PRIVATE percept_warnings)
+
+# A scripted firmware stand-in on a pty (tests/integration, bench).
+add_library(percept_mock_device STATIC mock_device.cpp)
+target_include_directories(percept_mock_device PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(percept_mock_device PUBLIC percept_link_protocol percept_pty percept_time
+                      Threads::Threads PRIVATE percept_warnings)
