@@ -12,3 +12,10 @@ add_test(NAME PerceptdRunsAndStops
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/perceptd_smoke.sh" "$<TARGET_FILE:perceptd>"
           "${PROJECT_SOURCE_DIR}/server/perceptd/perceptd.yaml")
 set_tests_properties(PerceptdRunsAndStops PROPERTIES TIMEOUT 30)
+
+# The host link against the mocked serial device (no simavr needed).
+include(GoogleTest)
+add_executable(link_mock_test link_mock_test.cpp)
+target_link_libraries(link_mock_test PRIVATE percept_link percept_mock_device percept_ir_model
+                      GTest::gtest_main percept_warnings)
+gtest_discover_tests(link_mock_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)

@@ -1,0 +1,118 @@
+#include "support/child_process.hpp"
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+extern char** environ;
+
+namespace percept::testing {
+
+ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
+  int in[2], out[2];
+  if (::pipe(in) != 0 || ::pipe(out) != 0) throw std::runtime_error("pipe failed");
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, in[0], 0);
+  posix_spawn_file_actions_adddup2(&fa, out[1], 1);
+  posix_spawn_file_actions_addclose(&fa, in[1]);
+  posix_spawn_file_actions_addclose(&fa, out[0]);
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const int rc = posix_spawn(&pid_, args[0], &fa, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  ::close(in[0]);
+  ::close(out[1]);
+  if (rc != 0) {
+    ::close(in[1]);
+    ::close(out[0]);
+    throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
+  }
+  in_ = in[1];
+  out_ = out[0];
+  reader_ = std::thread([this] { read_loop(); });
+}
+
+ChildProcess::~ChildProcess() {
+  if (in_ >= 0) ::close(in_);
+  int status = 0;
+  bool done = reaped_;
+  for (int i = 0; i < 200 && !done; ++i) {
+    done = ::waitpid(pid_, &status, WNOHANG) == pid_;
+    if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (!done) {
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, &status, 0);
+  }
+  reader_.join();
+  ::close(out_);
+}
+
+void ChildProcess::send_line(const std::string& line) {
+  const std::string l = line + "\n";
+  if (::write(in_, l.data(), l.size()) != static_cast<ssize_t>(l.size())) {
+    throw std::runtime_error("write to child failed");
+  }
+}
+
+void ChildProcess::read_loop() {
+  std::string buf;
+  char chunk[4096];
+  for (;;) {
+    const ssize_t n = ::read(out_, chunk, sizeof chunk);
+    if (n <= 0) break;
+    buf.append(chunk, static_cast<std::size_t>(n));
+    std::lock_guard lock(mutex_);
+    for (auto nl = buf.find('\n'); nl != std::string::npos; nl = buf.find('\n')) {
+      lines_.push_back(buf.substr(0, nl));
+      buf.erase(0, nl + 1);
+    }
+    cv_.notify_all();
+  }
+  std::lock_guard lock(mutex_);
+  eof_ = true;
+  cv_.notify_all();
+}
+
+std::optional<std::string> ChildProcess::wait_for(const std::function<bool(const std::string&)>& pred,
+                                                  std::chrono::milliseconds timeout, std::size_t from) {
+  std::unique_lock lock(mutex_);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::size_t i = from;
+  for (;;) {
+    for (; i < lines_.size(); ++i) {
+      if (pred(lines_[i])) return lines_[i];
+    }
+    if (eof_ || cv_.wait_until(lock, deadline) == std::cv_status::timeout) {
+      for (; i < lines_.size(); ++i) {
+        if (pred(lines_[i])) return lines_[i];
+      }
+      return std::nullopt;
+    }
+  }
+}
+
+std::vector<std::string> ChildProcess::lines() const {
+  std::lock_guard lock(mutex_);
+  return lines_;
+}
+
+std::size_t ChildProcess::line_count() const {
+  std::lock_guard lock(mutex_);
+  return lines_.size();
+}
+
+bool ChildProcess::running() {
+  int status = 0;
+  if (!reaped_ && ::waitpid(pid_, &status, WNOHANG) == pid_) reaped_ = true;
+  return !reaped_;
+}
+
+}  // namespace percept::testing

@@ -1,0 +1,46 @@
+#pragma once
+// ChildProcess: runs a program with its stdin and stdout on pipes, collects
+// its output lines on a thread, and lets a test wait for a line.
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace percept::testing {
+
+class ChildProcess {
+ public:
+  explicit ChildProcess(const std::vector<std::string>& argv);
+  ~ChildProcess();  // closes stdin, waits 2 s, then kills
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  void send_line(const std::string& line);
+  // Waits for a line (any seen so far, from index `from` on) matching `pred`.
+  std::optional<std::string> wait_for(const std::function<bool(const std::string&)>& pred,
+                                      std::chrono::milliseconds timeout, std::size_t from = 0);
+  std::vector<std::string> lines() const;
+  std::size_t line_count() const;
+  bool running();
+
+ private:
+  void read_loop();
+
+  pid_t pid_ = -1;
+  int in_ = -1, out_ = -1;
+  std::thread reader_;
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<std::string> lines_;
+  bool eof_ = false;
+  bool reaped_ = false;
+};
+
+}  // namespace percept::testing
