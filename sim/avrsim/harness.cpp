@@ -138,19 +138,26 @@ void Harness::on_adc_trigger(std::uint32_t value) {
   avr_raise_irq(adc_in_[static_cast<std::size_t>(ch)], static_cast<std::uint32_t>(std::lround(v * 1000.0)));
 }
 
+// The pulse of each servo period, read at the period's start (BOTTOM, the
+// compare output's rising edge) from OCR1x, which is where the ATmega328P
+// latches its double-buffered compare registers in fast PWM. (simavr 1.6
+// keeps the compare time it computed when the timer was configured, so the
+// simulated pin's falling edge ignores later OCR1x writes; the register is
+// what the hardware would use.) Printed with the time the pulse ends.
 void Harness::on_compare_output(int servo, std::uint32_t level) {
+  if (!level) return;
+  constexpr avr_io_addr_t kTccr1b = 0x81, kOcr1a = 0x88, kOcr1b = 0x8A;
+  static constexpr int kPrescale[8] = {0, 1, 8, 64, 256, 1024, 0, 0};
+  const int prescale = kPrescale[avr_->data[kTccr1b] & 0x07];
+  if (prescale == 0) return;
+  const avr_io_addr_t reg = servo == 0 ? kOcr1a : kOcr1b;
+  const unsigned ocr = avr_->data[reg] | (avr_->data[reg + 1] << 8);
+  const double width = (ocr + 1) * prescale / (kHz / 1e6);  // the pin stays high through count OCR1x
   const auto s = static_cast<std::size_t>(servo);
-  if (level) {
-    rise_cycle_[s] = avr_->cycle;
-    return;
-  }
-  if (rise_cycle_[s] == 0) return;
-  const double width = static_cast<double>(avr_->cycle - rise_cycle_[s]) / (kHz / 1e6);
-  rise_cycle_[s] = 0;
-  if (std::fabs(width - last_pulse_us_[s]) < 0.3) return;  // measurement jitter is ~0.1 us
+  if (std::fabs(width - last_pulse_us_[s]) < 0.01) return;
   last_pulse_us_[s] = width;
   char line[96];
-  std::snprintf(line, sizeof line, "pulse %lld %s %.2f", static_cast<long long>(sim_us()),
+  std::snprintf(line, sizeof line, "pulse %lld %s %.2f", static_cast<long long>(sim_us() + std::llround(width)),
                 servo == 0 ? "pan" : "tilt", width);
   emit(line);
 }

@@ -16,7 +16,7 @@
 // ("up" is firmware -> host, "down" host -> firmware.)
 // Events (one per line on stdout; t in simulated microseconds):
 //   pty <path>                the port to open (again after a reconnect)
-//   pulse <t> pan|tilt <us>   a servo pulse whose width changed
+//   pulse <t> pan|tilt <us>   a servo pulse whose width changed (t: its end)
 //   host_frame <t> <type> <seq> <payload hex|->  a valid frame the firmware received
 //   reset <t> | disconnect <t> | stats ... | error <message>
 
@@ -92,7 +92,6 @@ class Harness {
   std::string command_buf_;
   std::int64_t wall_start_us_ = 0;
   std::uint64_t cycle_start_ = 0;
-  std::array<std::uint64_t, 2> rise_cycle_{};
   std::array<double, 2> last_pulse_us_{-1, -1};
   std::uint64_t frames_to_firmware_ = 0;
 };
