@@ -3,3 +3,14 @@
 add_executable(frame_codec_bench frame_codec_bench.cpp)
 target_link_libraries(frame_codec_bench PRIVATE percept_frame_text percept_delimited
                       percept_testsupport benchmark::benchmark percept_warnings)
+
+add_executable(link_decoder_bench link_decoder_bench.cpp)
+target_link_libraries(link_decoder_bench PRIVATE percept_link_protocol benchmark::benchmark percept_warnings)
+
+add_executable(link_latency_bench link_latency_bench.cpp)
+target_link_libraries(link_latency_bench PRIVATE percept_link percept_mock_device percept_child_process
+                      percept_warnings)
+if(TARGET percept-avrsim)
+  target_compile_definitions(link_latency_bench PRIVATE PERCEPT_AVRSIM="$<TARGET_FILE:percept-avrsim>")
+  add_dependencies(link_latency_bench percept-avrsim)
+endif()

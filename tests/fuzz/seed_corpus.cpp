@@ -7,6 +7,7 @@
 
 #include "delimited/delimited.hpp"
 #include "frame_text/frame_text.hpp"
+#include "link_protocol.h"
 #include "support/random_frame.hpp"
 
 namespace fs = std::filesystem;
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path root = argv[1];
-  for (const char* sub : {"sexp", "frame_text", "delimited"}) fs::create_directories(root / sub);
+  for (const char* sub : {"sexp", "frame_text", "delimited", "link"}) fs::create_directories(root / sub);
   using percept::frame_text::Dialect;
   for (int i = 0; i < 12; ++i) {
     percept::testing::RandomFrameOptions opt;
@@ -33,6 +34,32 @@ int main(int argc, char** argv) {
     percept::v1::ServerMessage msg;
     *msg.mutable_frame() = frame;
     put(root / "delimited", i, std::string(1, static_cast<char>(i * 7)) + percept::delimited::encode(msg));
+  }
+  // Serial link streams: every message type, back to back.
+  {
+    std::string stream;
+    std::uint8_t wire[PL_MAX_WIRE];
+    const pl_sensors s{123456u, {1, 2, 3, 4, 5}, 1500, 1500, 0};
+    const pl_status st{1u, 2, 3, 4, 5, 6, 7, 8, 9, 1};
+    const pl_config c{50, 10, 500, 0, 900, 2100, 1500, 100, 0, 0};
+    const pl_hello h{1, 0, 1, 0, 1};
+    const pl_pong p{1u, 2u};
+    const pl_ping pg{3u};
+    const pl_set_head sh{100, -100};
+    const pl_ack a{PL_CONFIG, 1, 0};
+    const auto add = [&](std::size_t n) { stream.append(reinterpret_cast<const char*>(wire), n); };
+    add(pl_encode_sensors(&s, 1, wire));
+    add(pl_encode_status(&st, 2, wire));
+    add(pl_encode_config(&c, 3, wire));
+    add(pl_encode_hello(&h, 4, wire));
+    add(pl_encode_pong(&p, 5, wire));
+    add(pl_encode_ping(&pg, 6, wire));
+    add(pl_encode_set_head(&sh, 7, wire));
+    add(pl_encode_ack(&a, 8, wire));
+    add(pl_encode_nack(&a, 9, wire));
+    add(pl_encode_heartbeat(10, wire));
+    put(root / "link", 0, stream);
+    put(root / "link", 1, std::string("\x05garbage\x00") + stream);
   }
   const char* commands[] = {"(subscribe (format sexp) (transport tcp))", "(head 10.5 -20)", "(ping)",
                             "(error too_deep \"x\")", "(a \"esc\\\"aped\" ; comment\n b)"};
