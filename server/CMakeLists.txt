@@ -1,2 +1,3 @@
 add_subdirectory(link)
 add_subdirectory(perceptd)
+add_subdirectory(link_tool)

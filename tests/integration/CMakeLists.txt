@@ -28,4 +28,8 @@ if(TARGET percept-avrsim)
   target_compile_definitions(firmware_in_loop_test PRIVATE PERCEPT_AVRSIM="$<TARGET_FILE:percept-avrsim>")
   add_dependencies(firmware_in_loop_test percept-avrsim)
   gtest_discover_tests(firmware_in_loop_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE)
+  add_test(NAME PerceptLinkTalksToTheFirmware
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/percept_link_smoke.sh" "$<TARGET_FILE:percept-link>"
+            "$<TARGET_FILE:percept-avrsim>")
+  set_tests_properties(PerceptLinkTalksToTheFirmware PROPERTIES TIMEOUT 30 RUN_SERIAL TRUE)
 endif()
