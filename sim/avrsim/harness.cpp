@@ -8,6 +8,7 @@
 #include <cstdarg>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -70,7 +71,8 @@ Harness::Harness(HarnessOptions options)
   }
 
   avr_global_logger_set(log_to_stderr);
-  elf_firmware_t fw{};
+  firmware_ = std::make_unique<elf_firmware_t>();
+  elf_firmware_t& fw = *firmware_;
   if (elf_read_firmware(opt_.firmware.c_str(), &fw) != 0) {
     throw std::runtime_error(opt_.firmware + ": cannot read the firmware ELF");
   }
@@ -108,6 +110,15 @@ Harness::Harness(HarnessOptions options)
 
 Harness::~Harness() {
   if (avr_) avr_terminate(avr_);
+  // What elf_read_firmware allocated (simavr 1.6 has no function to free it).
+  if (firmware_) {
+    std::free(firmware_->flash);
+    std::free(firmware_->eeprom);
+    std::free(firmware_->fuse);
+    std::free(firmware_->lockbits);
+    for (std::uint32_t i = 0; i < firmware_->symbolcount; ++i) std::free(firmware_->symbol[i]);
+    std::free(firmware_->symbol);
+  }
 }
 
 std::int64_t Harness::sim_us() const { return static_cast<std::int64_t>(avr_->cycle / (kHz / 1'000'000)); }

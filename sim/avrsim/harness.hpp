@@ -35,6 +35,7 @@
 
 struct avr_t;
 struct avr_irq_t;
+struct elf_firmware_t;
 
 namespace percept::sim {
 
@@ -75,6 +76,7 @@ class Harness {
   void emit(const std::string& line);
 
   HarnessOptions opt_;
+  std::unique_ptr<elf_firmware_t> firmware_;
   avr_t* avr_ = nullptr;
   avr_irq_t* uart_in_ = nullptr;
   std::array<avr_irq_t*, IrScenario::kSensors> adc_in_{};

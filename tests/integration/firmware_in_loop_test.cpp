@@ -84,7 +84,10 @@ class FirmwareInTheLoop : public ::testing::Test {
 
   void TearDown() override {
     if (link_) link_->stop();
-    if (sim_) sim_->send_line("quit");
+    if (sim_) {
+      sim_->send_line("quit");
+      EXPECT_EQ(sim_->finish(), 0) << "percept-avrsim did not exit cleanly";
+    }
     sim_.reset();
   }
 

@@ -40,19 +40,30 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
 }
 
 ChildProcess::~ChildProcess() {
-  if (in_ >= 0) ::close(in_);
-  int status = 0;
-  bool done = reaped_;
-  for (int i = 0; i < 200 && !done; ++i) {
-    done = ::waitpid(pid_, &status, WNOHANG) == pid_;
-    if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  if (!done) {
-    ::kill(pid_, SIGKILL);
-    ::waitpid(pid_, &status, 0);
-  }
+  finish();
   reader_.join();
   ::close(out_);
+}
+
+int ChildProcess::finish() {
+  if (in_ >= 0) ::close(in_);
+  in_ = -1;
+  int status = 0;
+  for (int i = 0; i < 200 && !reaped_; ++i) {
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      reaped_ = true;
+      exit_status_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  if (!reaped_) {
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, &status, 0);
+    reaped_ = true;
+    exit_status_ = -1;
+  }
+  return exit_status_;
 }
 
 void ChildProcess::send_line(const std::string& line) {
@@ -111,7 +122,10 @@ std::size_t ChildProcess::line_count() const {
 
 bool ChildProcess::running() {
   int status = 0;
-  if (!reaped_ && ::waitpid(pid_, &status, WNOHANG) == pid_) reaped_ = true;
+  if (!reaped_ && ::waitpid(pid_, &status, WNOHANG) == pid_) {
+    reaped_ = true;
+    exit_status_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
   return !reaped_;
 }
 

@@ -29,6 +29,9 @@ class ChildProcess {
   std::vector<std::string> lines() const;
   std::size_t line_count() const;
   bool running();
+  // Closes its stdin and waits (up to 2 s, then kills it): its exit status,
+  // or -1 if it had to be killed or died of a signal.
+  int finish();
 
  private:
   void read_loop();
@@ -41,6 +44,7 @@ class ChildProcess {
   std::vector<std::string> lines_;
   bool eof_ = false;
   bool reaped_ = false;
+  int exit_status_ = -1;
 };
 
 }  // namespace percept::testing
