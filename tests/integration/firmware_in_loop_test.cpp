@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "link/link.hpp"
+#include "support/link_samples.hpp"
 #include "support/child_process.hpp"
 #include "time/monotonic.hpp"
 
@@ -21,33 +22,8 @@ namespace {
 
 using namespace std::chrono_literals;
 using testing::ChildProcess;
-
-template <class Pred>
-bool wait_until(Pred pred, std::chrono::milliseconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(2ms);
-  }
-  return pred();
-}
-
-struct Collector {
-  std::mutex m;
-  std::vector<link::IrSample> samples;
-  void operator()(const link::IrSample& s) {
-    std::lock_guard lock(m);
-    samples.push_back(s);
-  }
-  std::size_t size() {
-    std::lock_guard lock(m);
-    return samples.size();
-  }
-  std::vector<link::IrSample> since(std::size_t from) {
-    std::lock_guard lock(m);
-    return {samples.begin() + static_cast<std::ptrdiff_t>(std::min(from, samples.size())), samples.end()};
-  }
-};
+using testing::wait_until;
+using Collector = testing::SampleCollector;
 
 struct Pulse {
   std::int64_t t_us;

@@ -14,6 +14,7 @@
 
 #include "ir/sharp_gp2y0a21.hpp"
 #include "link/link.hpp"
+#include "support/link_samples.hpp"
 #include "support/mock_device.hpp"
 #include "time/monotonic.hpp"
 
@@ -22,21 +23,13 @@ namespace {
 
 using namespace std::chrono_literals;
 using testing::MockDevice;
+using testing::wait_until;
+using Collector = testing::SampleCollector;
 
 std::string temp_link(const char* name) {
   return (std::filesystem::temp_directory_path() /
           ("percept-" + std::string(name) + "-" + std::to_string(::getpid())))
       .string();
-}
-
-template <class Pred>
-bool wait_until(Pred pred, std::chrono::milliseconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(2ms);
-  }
-  return pred();
 }
 
 link::LinkConfig config_for(const std::string& port) {
@@ -48,23 +41,6 @@ link::LinkConfig config_for(const std::string& port) {
 std::uint16_t adc_for_cm(double cm) {
   return static_cast<std::uint16_t>(std::lround(sim::SharpGp2y0a21().ideal_volts(cm) * 1024.0 / 5.0));
 }
-
-struct Collector {
-  std::mutex m;
-  std::vector<link::IrSample> samples;
-  void operator()(const link::IrSample& s) {
-    std::lock_guard lock(m);
-    samples.push_back(s);
-  }
-  std::size_t size() {
-    std::lock_guard lock(m);
-    return samples.size();
-  }
-  std::vector<link::IrSample> copy() {
-    std::lock_guard lock(m);
-    return samples;
-  }
-};
 
 TEST(LinkWithMockDevice, DeliversSamplesInCentimetresOnTheHostClock) {
   MockDevice dev(temp_link("samples"));
@@ -78,7 +54,7 @@ TEST(LinkWithMockDevice, DeliversSamplesInCentimetresOnTheHostClock) {
   for (int i = 0; i < 5; ++i) adc[i] = adc_for_cm(cm[i]);
   dev.stream(adc, 50);
   ASSERT_TRUE(wait_until([&] { return link.stats().clock_synced && got.size() > 60; }, 5s));
-  const auto samples = got.copy();
+  const auto samples = got.all();
   for (std::size_t k = samples.size() - 20; k < samples.size(); ++k) {
     const auto& s = samples[k];
     for (int i = 0; i < 5; ++i) {
@@ -177,10 +153,10 @@ TEST(LinkWithMockDevice, CorruptedFramesAreRejectedAndNoneIsDeliveredWrong) {
     dev.send_sensors(s);
   }
   ASSERT_TRUE(wait_until([&] {
-    const auto v = got.copy();
+    const auto v = got.all();
     return !v.empty() && v.back().t_device_us == base + (n + 4) * 20000LL;
   }, 5s));
-  const auto samples = got.copy();
+  const auto samples = got.all();
   for (const auto& s : samples) {
     const auto i = static_cast<std::uint32_t>((s.t_device_us - base) / 20000);
     ASSERT_EQ((s.t_device_us - base) % 20000, 0) << "time corrupted";
