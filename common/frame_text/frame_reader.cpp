@@ -108,10 +108,10 @@ class Field {
   }
 
   void fail(const std::string& why) {
-    if (!error_) {
-      error_ = ParseError{std::string(kErrBadField),
-                          "(" + std::string(key()) + " ...): " + why, 0};
-    }
+    if (error_) return;
+    std::string message = "(";
+    message.append(key()).append(" ...): ").append(why);
+    error_ = ParseError{std::string(kErrBadField), std::move(message), 0};
   }
 
  private:
