@@ -1,3 +1,5 @@
 add_subdirectory(ir)
 add_subdirectory(pty)
+add_subdirectory(world)
+add_subdirectory(render)
 add_subdirectory(avrsim)

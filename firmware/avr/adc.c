@@ -32,7 +32,7 @@ ISR(ADC_vect) {
   if (++channel == PL_IR_CHANNELS) {
     channel = 0;
     round_end_us = clock_us();
-    ++rounds;
+    if (rounds < 0xFFFFu) ++rounds; /* saturates: only "how many, up to 5" matters */
     if (++round_index == SLOTS) round_index = 0;
   }
   start(channel);

@@ -11,8 +11,8 @@
 
 void adc_init(void);
 /* Median over the kept rounds for each channel, and the time the newest of
- * those rounds ended. Returns the number of rounds completed so far (0: no
- * complete round yet). */
+ * those rounds ended. Returns the number of rounds completed so far,
+ * saturating at 65535 (0: no complete round yet). */
 uint16_t adc_snapshot(uint16_t out[PL_IR_CHANNELS], uint32_t *t_round_us);
 
 #endif

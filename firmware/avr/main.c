@@ -19,7 +19,12 @@ static uint8_t reset_cause __attribute__((section(".noinit")));
 
 void early_init(void) __attribute__((naked, used, section(".init3")));
 void early_init(void) {
-  reset_cause = MCUSR;
+  /* Optiboot (the Uno's bootloader) clears MCUSR before starting us and
+   * passes its old value in r2; flashed over ISP there is no bootloader and
+   * MCUSR is still intact. */
+  uint8_t from_bootloader;
+  __asm__ volatile("mov %0, r2" : "=r"(from_bootloader));
+  reset_cause = MCUSR ? MCUSR : from_bootloader;
   MCUSR = 0;
   wdt_disable();
 }

@@ -15,7 +15,9 @@ uint16_t fw_servo_pulse_us(int16_t cdeg, const pl_config *cfg) {
 
 uint32_t fw_servo_max_step_q8(const pl_config *cfg) {
   /* us per second = slew_cdeg_per_s * us_per_10deg / 1000; per period / 50 */
-  const uint32_t q8_per_s = ((uint32_t)cfg->slew_cdeg_per_s * cfg->us_per_10deg * 256u) / 1000u;
+  /* slew (<= 65535) x gain (<= 1000) fits 32 bits; scale to q8 after dividing */
+  const uint32_t us_per_s_x1000 = (uint32_t)cfg->slew_cdeg_per_s * cfg->us_per_10deg;
+  const uint32_t q8_per_s = (us_per_s_x1000 / 1000u) * 256u + ((us_per_s_x1000 % 1000u) * 256u) / 1000u;
   uint32_t step;
   if (cfg->slew_cdeg_per_s == 0) return 0;
   step = q8_per_s / (1000000u / FW_SERVO_PERIOD_US);

@@ -7,11 +7,13 @@
 namespace percept::link {
 
 std::int64_t ClockSync::unwrap(std::uint32_t raw) {
-  if (have_last_ && raw < last_raw_ && last_raw_ - raw > 0x80000000u) high_ += 0x100000000LL;
-  // A small step backwards (reordering) stays in the same epoch.
+  // The signed 32-bit step from the last value: forward across a wrap, or a
+  // small step back (a report of an earlier round after a PONG) within or
+  // across one, both come out right.
+  last_ = have_last_ ? last_ + static_cast<std::int32_t>(raw - last_raw_) : static_cast<std::int64_t>(raw);
   have_last_ = true;
   last_raw_ = raw;
-  return high_ + raw;
+  return last_;
 }
 
 void ClockSync::seed(std::int64_t device_us, Micros t_host_us) {
@@ -46,11 +48,11 @@ void ClockSync::refit() {
   const double n = static_cast<double>(best.size());
   const double var = sxx - sx * sx / n;
   double drift = 0.0;
-  // Drift only from a span of at least a second, and never beyond 1000 ppm
-  // (a crystal or resonator is far better; more means a bad sample).
+  // Drift only from a span of at least a second, and never beyond 1 %
+  // (the Uno's ceramic resonator is within 0.5 %; more means a bad sample).
   double span = 0;
   for (const auto& s : best) span = std::max(span, std::fabs(static_cast<double>(s.device_us - ref)));
-  if (best.size() >= 2 && span >= 1e6 && var > 0) drift = std::clamp((sxy - sx * sy / n) / var, -1e-3, 1e-3);
+  if (best.size() >= 2 && span >= 1e6 && var > 0) drift = std::clamp((sxy - sx * sy / n) / var, -1e-2, 1e-2);
   const double offset = (sy - drift * sx) / n;
   fit_ = Fit{ref, offset, drift};
 }
@@ -68,7 +70,7 @@ void ClockSync::reset() {
   seed_.reset();
   best_rtt_ = 0;
   have_last_ = false;
-  high_ = 0;
+  last_ = 0;
 }
 
 }  // namespace percept::link

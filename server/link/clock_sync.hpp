@@ -20,7 +20,7 @@ class ClockSync {
   explicit ClockSync(std::size_t window = 32) : window_(window) {}
 
   // Extends a wrapping 32-bit device time to 64 bits (valid while calls are
-  // less than 35 minutes apart).
+  // less than 35 minutes apart); the first value is taken as it is.
   std::int64_t unwrap(std::uint32_t device_us);
 
   void add_exchange(Micros t_send_us, std::int64_t device_us, Micros t_receive_us);
@@ -60,7 +60,7 @@ class ClockSync {
   Micros best_rtt_ = 0;
   bool have_last_ = false;
   std::uint32_t last_raw_ = 0;
-  std::int64_t high_ = 0;
+  std::int64_t last_ = 0;
 };
 
 }  // namespace percept::link

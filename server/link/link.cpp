@@ -72,14 +72,15 @@ void Link::send(const std::uint8_t* wire, std::size_t n) {
     std::lock_guard s(mutex_);
     stats_.bytes_out += n;
   } catch (const LinkError& e) {
-    spdlog::warn("link write_error port={} error=\"{}\"", config_.port, e.what());
-    transport_->close();  // the reader thread sees it closed and reopens
+    // Only the link thread closes and reopens the port (it may be reading).
+    if (!write_failed_.exchange(true)) spdlog::warn("link write_error port={} error=\"{}\"", config_.port, e.what());
   }
 }
 
 bool Link::open_port() {
-  std::unique_ptr<Transport> t = factory_();
+  std::unique_ptr<Transport> t;
   try {
+    t = factory_();
     t->open();
   } catch (const LinkError& e) {
     std::lock_guard s(mutex_);
@@ -92,6 +93,7 @@ bool Link::open_port() {
   }
   pl_decoder_init(&decoder_);
   last_rx_seq_.reset();
+  last_device_raw_.reset();
   const Micros now = monotonic_now_us();
   next_config_ = next_heartbeat_ = next_ping_ = now;
   {
@@ -161,6 +163,12 @@ void Link::send_periodic(Micros now) {
 void Link::handle_sensors(const pl_frame& f, Micros now) {
   pl_sensors m;
   if (!pl_decode_sensors(&f, &m)) return;
+  // A restart whose HELLO was lost shows as the device clock going back
+  // by more than a second.
+  if (last_device_raw_ && static_cast<std::int32_t>(m.t_device_us - *last_device_raw_) < -1'000'000) {
+    device_restarted(now, "device_time");
+  }
+  last_device_raw_ = m.t_device_us;
   IrSample s;
   s.t_device_us = clock_.unwrap(m.t_device_us);
   // Until the first PONG, assume the report took ~2 ms to arrive (its
@@ -183,7 +191,20 @@ void Link::handle_sensors(const pl_frame& f, Micros now) {
   if (handler_) handler_(s);
 }
 
+void Link::device_restarted(Micros now, const char* how) {
+  clock_.reset();
+  last_rx_seq_.reset();
+  next_config_ = now;
+  next_heartbeat_ = now;  // the setpoint again, at once
+  std::lock_guard lock(mutex_);
+  stats_.configured = false;
+  stats_.clock_synced = false;
+  ++stats_.restarts;
+  spdlog::info("link device_restart detected_by={}", how);
+}
+
 void Link::handle(const pl_frame& f, Micros now) {
+  if (f.type == PL_HELLO) last_rx_seq_.reset();  // a new run numbers from 0
   if (last_rx_seq_) {
     const auto gap = static_cast<std::uint8_t>(f.seq - *last_rx_seq_ - 1u);
     std::lock_guard lock(mutex_);
@@ -197,13 +218,10 @@ void Link::handle(const pl_frame& f, Micros now) {
     case PL_HELLO: {
       pl_hello h;
       if (!pl_decode_hello(&f, &h)) return;
-      clock_.reset();
-      next_config_ = now;
-      next_heartbeat_ = now;  // the setpoint again, at once
+      device_restarted(now, "hello");
       std::lock_guard lock(mutex_);
       ++stats_.hellos;
       stats_.hello = h;
-      stats_.configured = false;
       spdlog::info("link hello protocol={} firmware={}.{}.{} reset_cause=0x{:02x}", h.protocol_version,
                    h.fw_major, h.fw_minor, h.fw_patch, h.reset_cause);
       if (h.protocol_version != PL_PROTOCOL_VERSION) {
@@ -262,8 +280,8 @@ void Link::run() {
   std::uint32_t backoff_ms = config_.reconnect_min_ms;
   std::uint8_t buf[512];
   while (running_) {
+    if (write_failed_.exchange(false) && transport_ && transport_->is_open()) close_port("write failed");
     if (!transport_ || !transport_->is_open()) {
-      if (transport_) close_port("closed after a write error");
       if (!open_port()) {
         for (std::uint32_t waited = 0; running_ && waited < backoff_ms; waited += 10) {
           std::this_thread::sleep_for(std::chrono::milliseconds(10));

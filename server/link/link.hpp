@@ -43,6 +43,7 @@ struct LinkStats {
   std::uint64_t seq_gaps = 0;  // frames missing by sequence number
   std::uint64_t sensors = 0, statuses = 0, hellos = 0, pongs = 0, acks = 0, nacks = 0;
   std::uint64_t opens = 0, open_failures = 0, disconnects = 0;
+  std::uint64_t restarts = 0;  // firmware restarts seen (HELLO, or its clock going back)
   std::optional<pl_hello> hello;
   std::optional<pl_status> device_status;
 };
@@ -80,6 +81,7 @@ class Link {
   void send_periodic(Micros now);
   void handle(const pl_frame& f, Micros now);
   void handle_sensors(const pl_frame& f, Micros now);
+  void device_restarted(Micros now, const char* how);
   std::uint8_t next_seq() { return tx_seq_++; }
 
   LinkConfig config_;
@@ -91,12 +93,14 @@ class Link {
   std::thread thread_;
   std::atomic<bool> running_{false};
   std::atomic<bool> transmit_{true};
+  std::atomic<bool> write_failed_{false};
 
   // The link thread's own state.
   pl_decoder decoder_{};
   ClockSync clock_;
   std::uint8_t tx_seq_ = 0;
   std::optional<std::uint8_t> last_rx_seq_;
+  std::optional<std::uint32_t> last_device_raw_;
   Micros next_heartbeat_ = 0, next_ping_ = 0, next_config_ = 0;
   std::uint32_t ping_nonce_ = 0;
   std::array<std::pair<std::uint32_t, Micros>, 8> pings_{};  // nonce, send time

@@ -105,10 +105,12 @@ Harness::Harness(HarnessOptions options)
 
   pl_decoder_init(&host_frames_);
   pty_.open();
-  ::fcntl(0, F_SETFL, ::fcntl(0, F_GETFL) | O_NONBLOCK);
+  stdin_flags_ = ::fcntl(0, F_GETFL);
+  ::fcntl(0, F_SETFL, stdin_flags_ | O_NONBLOCK);
 }
 
 Harness::~Harness() {
+  if (stdin_flags_ >= 0) ::fcntl(0, F_SETFL, stdin_flags_);  // stdin may be the caller's terminal
   if (avr_) avr_terminate(avr_);
   // What elf_read_firmware allocated (simavr 1.6 has no function to free it).
   if (firmware_) {

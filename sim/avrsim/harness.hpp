@@ -96,6 +96,7 @@ class Harness {
   std::uint64_t cycle_start_ = 0;
   std::array<double, 2> last_pulse_us_{-1, -1};
   std::uint64_t frames_to_firmware_ = 0;
+  int stdin_flags_ = -1;
 };
 
 }  // namespace percept::sim

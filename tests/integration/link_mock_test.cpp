@@ -217,6 +217,24 @@ TEST(LinkWithMockDevice, AFirmwareResetGetsTheConfigAndSetpointAgain) {
   EXPECT_EQ(st.hello->reset_cause, PL_RESET_WATCHDOG);
 }
 
+TEST(LinkWithMockDevice, ARestartWhoseHelloWasLostIsSeenFromTheDeviceClock) {
+  MockDevice dev(temp_link("lost-hello"));
+  link::Link link(config_for(dev.path()));
+  Collector got;
+  link.on_sample(std::ref(got));
+  link.start();
+  ASSERT_TRUE(wait_until([&] { return link.stats().configured; }, 3s));
+  pl_sensors s = dev.sensors({1, 2, 3, 4, 5});
+  s.t_device_us = 50'000'000;
+  dev.send_sensors(s);
+  ASSERT_TRUE(wait_until([&] { return got.size() == 1; }, 1s));
+  dev.clear_received();
+  s.t_device_us = 20'000;  // 20 ms after a reset, no HELLO seen
+  dev.send_sensors(s);
+  ASSERT_TRUE(wait_until([&] { return link.stats().restarts == 1 && dev.count(PL_CONFIG) > 0; }, 1s));
+  EXPECT_EQ(link.stats().hellos, 0u);
+}
+
 TEST(LinkWithMockDevice, RefusedConfigIsReportedAndNotResentForever) {
   MockDevice dev(temp_link("nack"));
   dev.set_auto_reply(false);

@@ -12,6 +12,8 @@ TEST(ClockSync, UnwrapsTheDevicesThirtyTwoBitClock) {
   EXPECT_EQ(c.unwrap(0xFFFFFF00u), 0xFFFFFF00LL);
   EXPECT_EQ(c.unwrap(0x00000100u), 0x100000100LL);
   EXPECT_EQ(c.unwrap(0x000000F0u), 0x1000000F0LL) << "a small step back stays in the epoch";
+  EXPECT_EQ(c.unwrap(0xFFFFFFF0u), 0xFFFFFFF0LL) << "and one back across the wrap returns to the last epoch";
+  EXPECT_EQ(c.unwrap(0x00000200u), 0x100000200LL);
   c.reset();
   EXPECT_EQ(c.unwrap(5u), 5);
 }

@@ -53,6 +53,10 @@ TEST(FirmwareServoMath, SlewStepsAtTheSetRate) {
   c.slew_cdeg_per_s = 0;
   EXPECT_EQ(fw_servo_max_step_q8(&c), 0u);
   EXPECT_EQ(fw_servo_step_q8(pos, 1000, 0), 1000u << 8) << "no limit: jump";
+  c.us_per_10deg = 300;
+  c.slew_cdeg_per_s = 60000;  // 600 deg/s x 30 us/deg = 18000 us/s: no 32-bit overflow
+  EXPECT_EQ(fw_servo_max_step_q8(&c), 360u * 256u);
+  c = defaults();
   c.slew_cdeg_per_s = 1;  // 0.01 deg/s is less than one q8 step per period: still moves
   EXPECT_EQ(fw_servo_max_step_q8(&c), 1u);
 }
