@@ -11,10 +11,11 @@ add_executable(percept_unit_tests
   firmware_logic_test.cpp
   clock_sync_test.cpp
   ir_calibration_test.cpp
-  camera_model_test.cpp)
+  camera_model_test.cpp
+  render_test.cpp)
 target_link_libraries(percept_unit_tests PRIVATE
   percept_sexp percept_frame_text percept_delimited percept_settings percept_testsupport
-  percept_service percept_link percept_firmware_logic percept_ir_model percept_camera percept_opencv GTest::gtest_main GTest::gmock percept_warnings)
+  percept_service percept_link percept_firmware_logic percept_ir_model percept_camera percept_render percept_opencv GTest::gtest_main GTest::gmock percept_warnings)
 target_compile_definitions(percept_unit_tests PRIVATE
   PERCEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(percept_unit_tests DISCOVERY_TIMEOUT 30)

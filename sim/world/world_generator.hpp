@@ -1,0 +1,27 @@
+#pragma once
+// Worlds to render: a fixed demo scene, and seeded random scenes for
+// datasets with objects placed where the camera can see them.
+
+#include <cstdint>
+
+#include "world/world.hpp"
+
+namespace percept::sim {
+
+// Our robot near its own half, the ball ahead, two teammates, three
+// opponents, an obstacle, and things beyond the wall (an orange bucket, a
+// robot-like box, a pair of feet).
+World demo_world();
+
+struct RandomWorldOptions {
+  int robots_min = 1, robots_max = 5;
+  int obstacles_max = 1;
+  int distractors_max = 4;
+  double ball_moving_probability = 0.3;  // the ball rolls (motion blur)
+};
+
+// Same seed, same world. The head pose is drawn too (pan -30..30, tilt
+// 15..65 degrees); most objects land in front of the camera.
+World random_world(std::uint64_t seed, const RandomWorldOptions& options = {});
+
+}  // namespace percept::sim
