@@ -14,3 +14,6 @@ if(TARGET percept-avrsim)
   target_compile_definitions(link_latency_bench PRIVATE PERCEPT_AVRSIM="$<TARGET_FILE:percept-avrsim>")
   add_dependencies(link_latency_bench percept-avrsim)
 endif()
+
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE percept_render benchmark::benchmark percept_warnings)

@@ -64,24 +64,40 @@ cv::Mat develop(cv::Mat& radiance, const Scene& scene, const RenderedFrame& fram
     for (int i = 0; i < 4096; ++i) g[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(255.0 * std::pow(i / 4095.0, 1 / 2.2)));
     return g;
   }();
-  cv::Mat noise;
-  if (opt.noise) {
-    noise.create(radiance.size(), CV_32FC3);
-    cv::RNG rng(seed * 0x9E3779B97F4A7C15ULL + 1);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+  // Noise: sigma(signal) from a table; unit normals from a fixed table of
+  // 64 Ki samples indexed by a seeded xorshift (fast, and reproducible).
+  static const std::vector<float> normals = [] {
+    std::vector<float> v(1u << 16);
+    cv::RNG rng(12345);
+    for (auto& x : v) x = static_cast<float>(rng.gaussian(1.0));
+    return v;
+  }();
+  std::array<float, 4096> sigma{};
+  const double read2 = 0.0035 * 0.0035, shot = 0.0005;
+  for (std::size_t i = 0; i < sigma.size(); ++i) {
+    sigma[i] = static_cast<float>(e.gain * std::sqrt(read2 + shot * (static_cast<double>(i) / 4095.0) / e.gain));
   }
-  const float read2 = 0.0035f * 0.0035f, shot = 0.0005f, g = static_cast<float>(e.gain);
+  std::uint64_t state = seed * 0x9E3779B97F4A7C15ULL + 0x632BE59BD9B4E019ULL;
+  const auto next = [&state] {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
   cv::Mat out(radiance.size(), CV_8UC3);
   for (int r = 0; r < radiance.rows; ++r) {
     const auto* in = radiance.ptr<cv::Vec3f>(r);
     const auto* vg = vignette.ptr<float>(r);
-    const auto* nz = opt.noise ? noise.ptr<cv::Vec3f>(r) : nullptr;
     auto* o = out.ptr<cv::Vec3b>(r);
     for (int c = 0; c < radiance.cols; ++c) {
+      const std::uint64_t bits = opt.noise ? next() : 0;
       for (int ch = 0; ch < 3; ++ch) {
         float v = in[c][ch] * wb[ch] * (opt.vignetting ? vg[c] : 1.0f);
-        if (nz) v += nz[c][ch] * g * std::sqrt(read2 + shot * std::max(v, 0.0f) / g);
-        const int q = static_cast<int>(std::clamp(v, 0.0f, 1.0f) * 4095.0f + 0.5f);
+        int q = static_cast<int>(std::clamp(v, 0.0f, 1.0f) * 4095.0f + 0.5f);
+        if (opt.noise) {
+          v += normals[(bits >> (16 * ch)) & 0xFFFF] * sigma[static_cast<std::size_t>(q)];
+          q = static_cast<int>(std::clamp(v, 0.0f, 1.0f) * 4095.0f + 0.5f);
+        }
         o[c][ch] = gamma[static_cast<std::size_t>(q)];
       }
     }

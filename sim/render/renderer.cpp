@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -37,11 +38,25 @@ void bounds(const Body& b, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
 // The pixels a body can cover: its bounding box's corners through the lens,
 // or the whole image when a corner is behind the camera or too far off-axis
 // for the distortion polynomial to be monotonic.
-cv::Rect screen_box(const Body& b, const camera::CameraModel& cam, const Eigen::Isometry3d& c_T_w) {
+cv::Rect screen_box(const Body& b, const camera::CameraModel& cam, const Eigen::Isometry3d& c_T_w, double tan_x,
+                    double tan_y) {
   const auto& k = cam.intrinsics();
   const cv::Rect all(0, 0, k.width_px, k.height_px);
   Eigen::Vector3d lo, hi;
   bounds(b, lo, hi);
+  // Outside the view frustum (all corners beyond one of its side planes):
+  // no pixels at all.
+  std::array<int, 4> outside{};
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d q = c_T_w * Eigen::Vector3d(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+    outside[0] += q.x() > tan_x * q.z();
+    outside[1] += -q.x() > tan_x * q.z();
+    outside[2] += q.y() > tan_y * q.z();
+    outside[3] += -q.y() > tan_y * q.z();
+  }
+  for (int n : outside) {
+    if (n == 8) return {};
+  }
   double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
   const double r2_max = k.k1 < 0 ? 1.0 / (3.0 * -k.k1) : 4.0;
   for (int i = 0; i < 8; ++i) {
@@ -106,6 +121,10 @@ Renderer::Renderer(const camera::Intrinsics& intrinsics, const camera::HeadGeome
       const double rr = ((c - intrinsics.cx_px) * (c - intrinsics.cx_px) +
                          (r - intrinsics.cy_px) * (r - intrinsics.cy_px)) / rmax2;
       vignette_.at<float>(r, c) = static_cast<float>(1.0 - 0.28 * rr);
+      if (r == 0 || c == 0 || r == h - 1 || c == w - 1) {  // the frustum, a little wider than the border rays
+        frustum_tan_x_ = std::max(frustum_tan_x_, 1.02 * std::fabs(d.x() / d.z()));
+        frustum_tan_y_ = std::max(frustum_tan_y_, 1.02 * std::fabs(d.y() / d.z()));
+      }
     }
   }
 }
@@ -125,9 +144,13 @@ void Renderer::shade_rows(int r0, int r1, const World& world, const Scene& scene
   const Eigen::Vector3d o = w_T_c.translation();
   const Eigen::Isometry3d c_T_w = w_T_c.inverse();
 
+  // The walls are handled analytically below (they enclose the camera);
+  // every other body is tested only within its screen box.
   std::vector<cv::Rect> boxes;
   boxes.reserve(scene.bodies.size());
-  for (const auto& b : scene.bodies) boxes.push_back(screen_box(b, camera_, c_T_w));
+  for (const auto& b : scene.bodies) {
+    boxes.push_back(b.boundary ? cv::Rect() : screen_box(b, camera_, c_T_w, frustum_tan_x_, frustum_tan_y_));
+  }
   std::vector<Caster> casters;
   for (const auto& b : scene.bodies) {
     if (b.object < 0) continue;
@@ -153,7 +176,19 @@ void Renderer::shade_rows(int r0, int r1, const World& world, const Scene& scene
       double best = kInf;
       int body = -1;
       Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+      // Where the ray leaves the walled rectangle: the wall if low enough,
+      // else the room beyond.
+      const double X = f.length_cm / 2 + f.border_cm, Y = f.width_cm / 2 + f.border_cm;
+      const double tx = d.x() > 0 ? (X - o.x()) / d.x() : d.x() < 0 ? (-X - o.x()) / d.x() : kInf;
+      const double ty = d.y() > 0 ? (Y - o.y()) / d.y() : d.y() < 0 ? (-Y - o.y()) / d.y() : kInf;
+      const double t_exit = std::min(tx, ty);
+      bool on_wall = false;
       if (d.z() < 0) best = -o.z() / d.z();  // the floor
+      if (t_exit < best && o.z() + t_exit * d.z() < f.wall_height_cm) {
+        best = t_exit;
+        on_wall = true;
+        normal = tx < ty ? Eigen::Vector3d(d.x() > 0 ? -1 : 1, 0, 0) : Eigen::Vector3d(0, d.y() > 0 ? -1 : 1, 0);
+      }
       for (int i : row_bodies) {
         const cv::Rect& b = boxes[static_cast<std::size_t>(i)];
         if (c < b.x || c >= b.x + b.width) continue;
@@ -162,6 +197,7 @@ void Renderer::shade_rows(int r0, int r1, const World& world, const Scene& scene
           best = hit->t;
           body = i;
           normal = hit->normal;
+          on_wall = false;
         }
       }
       cv::Vec3f col;
@@ -182,6 +218,10 @@ void Renderer::shade_rows(int r0, int r1, const World& world, const Scene& scene
           col += cv::Vec3f(1, 1, 1) * static_cast<float>(s);
         }
         id[c] = static_cast<std::int16_t>(b.object);
+      } else if (on_wall) {
+        const Eigen::Vector3d p = o + best * d;
+        const double diffuse = std::max(0.0, normal.dot(kToLight));
+        col = cv::Vec3f(0.70f, 0.72f, 0.72f) * static_cast<float>((0.45 + 0.55 * diffuse) * light_at(p.x(), p.y(), opt.uneven_lighting));
       } else if (best < kInf) {
         const Eigen::Vector3d p = o + best * d;
         col = floor_.at(p.x(), p.y());
@@ -194,11 +234,11 @@ void Renderer::shade_rows(int r0, int r1, const World& world, const Scene& scene
         col *= static_cast<float>(0.93 * shade * light_at(p.x(), p.y(), opt.uneven_lighting));
       } else {
         // The room beyond the walls: panelled walls, a darker ceiling.
-        const double tx = d.x() > 0 ? (room_x - o.x()) / d.x() : (-room_x - o.x()) / d.x();
-        const double ty = d.y() > 0 ? (room_y - o.y()) / d.y() : (-room_y - o.y()) / d.y();
-        const double t = std::min(tx, ty);
+        const double rx = d.x() > 0 ? (room_x - o.x()) / d.x() : (-room_x - o.x()) / d.x();
+        const double ry = d.y() > 0 ? (room_y - o.y()) / d.y() : (-room_y - o.y()) / d.y();
+        const double t = std::min(rx, ry);
         const Eigen::Vector3d p = o + t * d;
-        const double along = tx < ty ? p.y() : p.x();
+        const double along = rx < ry ? p.y() : p.x();
         const float panel = (static_cast<int>(std::floor(along / 60.0)) & 1) ? 0.95f : 1.05f;
         col = p.z() > 220 ? cv::Vec3f(0.25f, 0.25f, 0.27f) : cv::Vec3f(0.50f, 0.55f, 0.58f) * panel;
         if (p.z() < 8) col = cv::Vec3f(0.2f, 0.2f, 0.2f);  // skirting

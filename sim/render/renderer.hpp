@@ -82,6 +82,7 @@ class Renderer {
   FloorTexture floor_;
   std::vector<cv::Vec3f> rays_;  // camera-frame unit ray per pixel, row-major
   cv::Mat vignette_;             // CV_32F gain per pixel
+  double frustum_tan_x_ = 0, frustum_tan_y_ = 0;
 };
 
 }  // namespace percept::sim

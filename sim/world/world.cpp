@@ -146,10 +146,12 @@ Scene World::scene() const {
   const double X = field.length_cm / 2 + field.border_cm, Y = field.width_cm / 2 + field.border_cm, t = 3;
   const double H = field.wall_height_cm;
   const Rgb wall{0.72f, 0.72f, 0.70f};
-  s.bodies.push_back(Body{Box{{X, -Y - t, 0}, {X + t, Y + t, H}}, wall});
-  s.bodies.push_back(Body{Box{{-X - t, -Y - t, 0}, {-X, Y + t, H}}, wall});
-  s.bodies.push_back(Body{Box{{-X, Y, 0}, {X, Y + t, H}}, wall});
-  s.bodies.push_back(Body{Box{{-X, -Y - t, 0}, {X, -Y, H}}, wall});
+  for (const Box& b : {Box{{X, -Y - t, 0}, {X + t, Y + t, H}}, Box{{-X - t, -Y - t, 0}, {-X, Y + t, H}},
+                       Box{{-X, Y, 0}, {X, Y + t, H}}, Box{{-X, -Y - t, 0}, {X, -Y, H}}}) {
+    Body w{b, wall};
+    w.boundary = true;
+    s.bodies.push_back(w);
+  }
   // Distractors.
   for (const auto& d : distractors) {
     if (d.shape == DistractorSpec::Shape::kSphere) {

@@ -106,6 +106,7 @@ struct Body {
   Rgb top_colour{0, 0, 0};     // robots: the team marker on the top cap
   double top_marker_radius = 0;
   Eigen::Vector2d velocity_cm_s{0, 0};
+  bool boundary = false;       // one of the four walls round the carpet
 };
 
 struct Scene {
