@@ -22,9 +22,12 @@ void add_standard_options(po::options_description& desc, StandardOptions& out) {
 std::optional<int> parse(int argc, const char* const* argv, const std::string& program,
                          const std::string& summary, const po::options_description& desc,
                          const StandardOptions& options, settings::Registry& registry,
-                         po::variables_map& vm) {
+                         po::variables_map& vm, const po::positional_options_description* positional) {
   try {
-    po::store(po::command_line_parser(argc, argv).options(desc).run(), vm);
+    po::command_line_parser parser(argc, argv);
+    parser.options(desc);
+    if (positional) parser.positional(*positional);
+    po::store(parser.run(), vm);
     if (vm.count("help")) {
       std::cout << "Usage: " << program << " [options]\n" << summary << "\n\n" << desc
                 << "\nSettings (see --print-config for every one with its default) are read from\n"

@@ -28,6 +28,7 @@ std::optional<int> parse(int argc, const char* const* argv, const std::string& p
                          const std::string& summary,
                          const boost::program_options::options_description& desc,
                          const StandardOptions& options, settings::Registry& registry,
-                         boost::program_options::variables_map& vm);
+                         boost::program_options::variables_map& vm,
+                         const boost::program_options::positional_options_description* positional = nullptr);
 
 }  // namespace percept::cli

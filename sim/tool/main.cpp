@@ -1,15 +1,76 @@
-// percept-sim (first cut): renders one frame of the demo world.
+// percept-sim: labelled images from the simulated world.
+//   percept-sim dataset --out DIR [--count N] [--lux 570,660,...]
+//   percept-sim calibration-map --out DIR [--tilts 20,35,50,65] [--no-images]
+//   percept-sim video --out DIR|FILE.avi [--scenario FILE] [--fps F] [--duration S]
+//   percept-sim frame --out FILE.png [--lux L] [--random]
+
 #include <iostream>
-#include <opencv2/imgcodecs.hpp>
-#include "render/renderer.hpp"
-#include "world/world_generator.hpp"
+#include <sstream>
+
+#include "cli/standard_options.hpp"
+#include "tool/commands.hpp"
+
+namespace po = boost::program_options;
+
+namespace {
+
+std::vector<double> parse_list(const std::string& s) {
+  std::vector<double> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(std::stod(item));
+  if (out.empty()) throw std::invalid_argument("empty list");
+  return out;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace percept::sim;
-  World w = argc > 3 ? random_world(std::stoull(argv[3])) : demo_world();
-  Renderer r({}, {}, w.field);
-  RenderOptions o;
-  o.lux = argc > 2 ? std::stod(argv[2]) : 780;
-  auto f = r.render(w, o, 1);
-  cv::imwrite(argc > 1 ? argv[1] : "frame.png", f.image);
-  for (const auto& t : f.objects) std::cout << int(t.kind) << " box " << t.box << " vis " << t.visible_fraction << " bearing " << t.bearing_deg << " range " << t.range_cm << "\n";
+  SimSettings settings;
+  percept::settings::Registry registry;
+  settings.register_all(registry);
+  CommandOptions o;
+  std::string command, lux = "570,660,780,800,920,970", tilts = "20,35,50,65";
+  percept::cli::StandardOptions standard;
+  po::options_description desc("Options");
+  percept::cli::add_standard_options(desc, standard);
+  desc.add_options()
+      ("command", po::value(&command), "dataset | calibration-map | video | frame")
+      ("out,o", po::value(&o.out)->value_name("PATH"), "output folder (video: or a file ending in .avi)")
+      ("count", po::value(&o.count)->default_value(600), "dataset: number of images")
+      ("lux", po::value(&lux)->default_value(lux), "dataset: illumination levels, cycled")
+      ("tilts", po::value(&tilts)->default_value(tilts), "calibration-map: head tilts in degrees")
+      ("no-images", "calibration-map: the tables only")
+      ("random", "frame: the random world of --set seed=N instead of the demo world")
+      ("scenario", po::value(&o.scenario)->value_name("FILE"), "video: scenario YAML (default: the built-in one)")
+      ("fps", po::value(&o.fps)->default_value(30.0), "video: frames per second")
+      ("duration", po::value(&o.duration_s)->default_value(0.0), "video: seconds; 0: the scenario's");
+  po::variables_map vm;
+  // The command is the first positional argument.
+  po::positional_options_description pos;
+  pos.add("command", 1);
+  if (auto code = percept::cli::parse(argc, argv, "percept-sim",
+                                      "Renders the simulated world: a labelled dataset (PASCAL VOC + manifest),\n"
+                                      "the paper's calibration map, a scenario as a video, or one frame.\n"
+                                      "Usage: percept-sim COMMAND --out PATH [options]",
+                                      desc, standard, registry, vm, &pos)) {
+    return *code;
+  }
+  try {
+    o.lux = parse_list(lux);
+    o.tilts = parse_list(tilts);
+    o.images = !vm.count("no-images");
+    o.random = vm.count("random") > 0;
+    if (o.out.empty()) throw std::invalid_argument("--out is required");
+    if (command == "dataset") return run_dataset(settings, o);
+    if (command == "calibration-map") return run_calibration_map(settings, o);
+    if (command == "video") return run_video(settings, o);
+    if (command == "frame") return run_frame(settings, o);
+    std::cerr << "percept-sim: unknown command '" << command << "' (dataset | calibration-map | video | frame)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "percept-sim: " << e.what() << "\n";
+    return 1;
+  }
 }

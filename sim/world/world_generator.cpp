@@ -1,5 +1,6 @@
 #include "world/world_generator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -48,7 +49,7 @@ World demo_world() {
   World w;
   w.self.pose = {-90, -10, 5};
   w.self.pan_deg = 0;
-  w.self.tilt_deg = 35;
+  w.self.tilt_deg = 18;
   w.ball.pos_cm = {-40, -2};
   w.robots.push_back({Team::kYellow, 2, {-20, 35, 0}, {}});
   w.robots.push_back({Team::kYellow, 3, {-140, -90, 0}, {}});
@@ -87,7 +88,10 @@ World random_world(std::uint64_t seed, const RandomWorldOptions& o) {
   const auto in_view = [&](double spread_deg, double near, double far) {
     const double a = a0 + (u(rng) * 2 - 1) * spread_deg * M_PI / 180;
     const double d = near + u(rng) * (far - near);
-    return Eigen::Vector2d(w.self.pose.x_cm + d * std::cos(a), w.self.pose.y_cm + d * std::sin(a));
+    // Inside the walls, clear of them.
+    const double X = L + w.field.border_cm - 15, Y = W + w.field.border_cm - 15;
+    return Eigen::Vector2d(std::clamp(w.self.pose.x_cm + d * std::cos(a), -X, X),
+                           std::clamp(w.self.pose.y_cm + d * std::sin(a), -Y, Y));
   };
   const double near = 12 + 4 * w.self.tilt_deg / 10, far = 40 + 2500 / w.self.tilt_deg;
   w.ball.pos_cm = in_view(28, near, far);

@@ -1,0 +1,86 @@
+// percept-sim calibration-map: the paper's calibration experiment (seed 000,
+// section 5, Fig. 11-12). Objects at the crossings of radii and parallel
+// lines drawn on the floor in front of the robot, for each head tilt; the
+// training map is a fine grid, the evaluation map the paper's angles
+// (-16.5, -8, 0, 8, 16.5 degrees) at 25..55 cm. Only what the camera sees
+// whole at a tilt is kept. Writes calibration.csv and evaluation.csv (and
+// the images with --images).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "tool/commands.hpp"
+#include "tool/truth_writer.hpp"
+
+namespace percept::sim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct GridPoint {
+  double angle_deg, dist_cm;
+};
+
+int write_map(const SimSettings& s, const CommandOptions& o, const std::string& name, const std::vector<GridPoint>& grid) {
+  const fs::path root(o.out);
+  if (o.images) fs::create_directories(root / name);
+  std::ofstream csv(root / (name + ".csv"));
+  csv << "tilt_deg,angle_deg,dist_cm,centroid_x_px,centroid_y_px,box_x_px,box_y_px,box_w_px,box_h_px,"
+         "visible_fraction,image\n";
+  const Renderer renderer = s.renderer();
+  int kept = 0, n = 0;
+  for (double tilt : o.tilts) {
+    for (const auto& g : grid) {
+      World w;  // an empty field: our robot, the ball on the map, nothing else
+      w.self.pose = {-120, 0, 0};
+      w.self.pan_deg = 0;
+      w.self.tilt_deg = tilt;
+      const double a = g.angle_deg * M_PI / 180;
+      const Eigen::Vector3d p = robot_to_world(w.self.pose, {g.dist_cm * std::cos(a), g.dist_cm * std::sin(a), 0});
+      w.ball.pos_cm = {p.x(), p.y()};
+      const RenderedFrame f = renderer.render(w, s.render, static_cast<std::uint64_t>(s.seed) * 7919 + static_cast<std::uint64_t>(n++));
+      const ObjectTruth* ball = nullptr;
+      for (const auto& t : f.objects) {
+        if (t.kind == Kind::kBall) ball = &t;
+      }
+      if (!ball || ball->visible_fraction < 0.99) continue;  // not seen whole at this tilt
+      char image[64] = "";
+      if (o.images) {
+        std::snprintf(image, sizeof image, "%s/tilt%02.0f_a%+05.1f_d%04.1f.png", name.c_str(), tilt, g.angle_deg, g.dist_cm);
+        cv::imwrite((root / image).string(), f.image);
+      }
+      char line[256];
+      std::snprintf(line, sizeof line, "%.0f,%.2f,%.2f,%.3f,%.3f,%d,%d,%d,%d,%.4f,%s\n", tilt, g.angle_deg, g.dist_cm,
+                    ball->centroid.x, ball->centroid.y, ball->box.x, ball->box.y, ball->box.width, ball->box.height,
+                    ball->visible_fraction, image);
+      csv << line;
+      ++kept;
+    }
+    std::fprintf(stderr, "\rcalibration-map %s: tilt %.0f done", name.c_str(), tilt);
+  }
+  std::fprintf(stderr, "\ncalibration-map %s: %d of %zu placements seen whole\n", name.c_str(), kept,
+               grid.size() * o.tilts.size());
+  return kept;
+}
+
+}  // namespace
+
+int run_calibration_map(const SimSettings& s, const CommandOptions& o) {
+  fs::create_directories(o.out);
+  std::vector<GridPoint> training, evaluation;
+  for (double a = -24; a <= 24.001; a += 3) {
+    for (double d = 15; d <= 70.001; d += 2.5) training.push_back({a, d});
+  }
+  for (double a : {-16.5, -8.0, 0.0, 8.0, 16.5}) {
+    for (double d = 25; d <= 55.001; d += 5) evaluation.push_back({a, d});
+  }
+  write_map(s, o, "calibration", training);
+  write_map(s, o, "evaluation", evaluation);
+  return 0;
+}
+
+}  // namespace percept::sim

@@ -1,0 +1,28 @@
+#pragma once
+// The percept-sim commands.
+
+#include <string>
+#include <vector>
+
+#include "tool/sim_settings.hpp"
+
+namespace percept::sim {
+
+struct CommandOptions {
+  std::string out;
+  std::uint32_t count = 600;
+  std::vector<double> lux{570, 660, 780, 800, 920, 970};
+  std::vector<double> tilts{20, 35, 50, 65};
+  std::string scenario;
+  double fps = 30;
+  double duration_s = 0;  // 0: the scenario's
+  bool images = true;
+  bool random = false;  // frame: a random world instead of the demo one
+};
+
+int run_dataset(const SimSettings& s, const CommandOptions& o);
+int run_calibration_map(const SimSettings& s, const CommandOptions& o);
+int run_video(const SimSettings& s, const CommandOptions& o);
+int run_frame(const SimSettings& s, const CommandOptions& o);
+
+}  // namespace percept::sim
