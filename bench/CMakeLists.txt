@@ -8,7 +8,7 @@ add_executable(link_decoder_bench link_decoder_bench.cpp)
 target_link_libraries(link_decoder_bench PRIVATE percept_link_protocol benchmark::benchmark percept_warnings)
 
 add_executable(link_latency_bench link_latency_bench.cpp)
-target_link_libraries(link_latency_bench PRIVATE percept_link percept_mock_device percept_child_process
+target_link_libraries(link_latency_bench PRIVATE percept_link percept_mock_device percept_process
                       percept_warnings)
 if(TARGET percept-avrsim)
   target_compile_definitions(link_latency_bench PRIVATE PERCEPT_AVRSIM="$<TARGET_FILE:percept-avrsim>")

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "link/link.hpp"
-#include "support/child_process.hpp"
+#include "process/child_process.hpp"
 #include "support/mock_device.hpp"
 
 namespace {
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
 #ifdef PERCEPT_AVRSIM
   {
     const std::string port = (dir / ("percept-bench-avrsim-" + std::to_string(::getpid()))).string();
-    percept::testing::ChildProcess sim({PERCEPT_AVRSIM, "--set", "pty.link=" + port});
+    percept::process::ChildProcess sim({PERCEPT_AVRSIM, "--set", "pty.link=" + port});
     if (sim.wait_for([](const std::string& l) { return l.rfind("pty ", 0) == 0; }, 5s)) {
       results.push_back(measure("firmware in simavr", port, seconds));
     }

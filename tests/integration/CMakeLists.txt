@@ -23,8 +23,9 @@ gtest_discover_tests(link_mock_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
 # The host link against the real firmware in simavr.
 if(TARGET percept-avrsim)
   add_executable(firmware_in_loop_test firmware_in_loop_test.cpp)
-  target_link_libraries(firmware_in_loop_test PRIVATE percept_link percept_child_process
+  target_link_libraries(firmware_in_loop_test PRIVATE percept_link percept_process
                         GTest::gtest_main percept_warnings)
+  target_include_directories(firmware_in_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(firmware_in_loop_test PRIVATE PERCEPT_AVRSIM="$<TARGET_FILE:percept-avrsim>")
   add_dependencies(firmware_in_loop_test percept-avrsim)
   gtest_discover_tests(firmware_in_loop_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE)

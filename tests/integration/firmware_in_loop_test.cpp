@@ -14,14 +14,14 @@
 
 #include "link/link.hpp"
 #include "support/link_samples.hpp"
-#include "support/child_process.hpp"
+#include "process/child_process.hpp"
 #include "time/monotonic.hpp"
 
 namespace percept {
 namespace {
 
 using namespace std::chrono_literals;
-using testing::ChildProcess;
+using process::ChildProcess;
 using testing::wait_until;
 using Collector = testing::SampleCollector;
 

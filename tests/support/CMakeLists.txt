@@ -10,7 +10,3 @@ target_include_directories(percept_mock_device PUBLIC ${PROJECT_SOURCE_DIR}/test
 target_link_libraries(percept_mock_device PUBLIC percept_link_protocol percept_pty percept_time
                       Threads::Threads PRIVATE percept_warnings)
 
-# Runs a program on pipes and waits for its output lines.
-add_library(percept_child_process STATIC child_process.cpp)
-target_include_directories(percept_child_process PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(percept_child_process PUBLIC Threads::Threads PRIVATE percept_warnings)

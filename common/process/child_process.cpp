@@ -1,4 +1,4 @@
-#include "support/child_process.hpp"
+#include "process/child_process.hpp"
 
 #include <signal.h>
 #include <spawn.h>
@@ -11,7 +11,7 @@
 
 extern char** environ;
 
-namespace percept::testing {
+namespace percept::process {
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
   int in[2], out[2];
@@ -129,4 +129,4 @@ bool ChildProcess::running() {
   return !reaped_;
 }
 
-}  // namespace percept::testing
+}  // namespace percept::process

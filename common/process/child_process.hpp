@@ -1,6 +1,7 @@
 #pragma once
 // ChildProcess: runs a program with its stdin and stdout on pipes, collects
-// its output lines on a thread, and lets a test wait for a line.
+// its output lines on a thread, and lets the caller wait for a line (perceptd
+// runs the simulated firmware this way; so do the tests).
 
 #include <sys/types.h>
 
@@ -13,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-namespace percept::testing {
+namespace percept::process {
 
 class ChildProcess {
  public:
@@ -47,4 +48,4 @@ class ChildProcess {
   int exit_status_ = -1;
 };
 
-}  // namespace percept::testing
+}  // namespace percept::process
