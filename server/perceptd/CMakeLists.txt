@@ -2,7 +2,8 @@
 add_library(percept_service STATIC config.cpp service.cpp)
 target_include_directories(percept_service PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(percept_service
-  PUBLIC percept_settings percept_time percept_link Boost::boost Threads::Threads
+  PUBLIC percept_settings percept_time percept_link percept_capture percept_live_sim percept_camera
+         Boost::boost Threads::Threads
   PRIVATE percept_logging percept_version spdlog::spdlog percept_warnings)
 
 add_executable(perceptd main.cpp)

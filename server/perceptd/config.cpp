@@ -10,6 +10,13 @@ void Config::register_all(settings::Registry& r) {
   r.add("log.status_interval_s", &status_interval_s,
         "seconds between status lines in the log; 0 turns them off");
   link.register_all(r);
+  r.add("capture.source", &capture_source,
+        "images from: empty none, sim the simulated robot (--sim), a V4L2 device, a video file or a URL");
+  r.add("capture.width_px", &capture_width_px, "image width");
+  r.add("capture.height_px", &capture_height_px, "image height");
+  camera.register_all(r, "camera.");
+  head.register_all(r, "head.");
+  sim.register_all(r, "sim.");
 }
 
 }  // namespace percept::perceptd

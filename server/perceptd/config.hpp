@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <string>
 
+#include "camera/head_geometry.hpp"
 #include "link/link_config.hpp"
+#include "live/sim_robot.hpp"
 #include "settings/registry.hpp"
 
 namespace percept::perceptd {
@@ -15,6 +17,13 @@ struct Config {
   std::string log_level = "info";
   double status_interval_s = 1.0;
   link::LinkConfig link;  // link.*, firmware.*, ir.*
+  // Where images come from: "" none, "sim" the simulated robot (--sim), or
+  // a V4L2 device ("/dev/video0", "0"), a video file or a stream URL.
+  std::string capture_source;
+  std::uint32_t capture_width_px = 640, capture_height_px = 480;
+  camera::Intrinsics camera;  // at 640x480; scaled to the capture size
+  camera::HeadGeometry head;
+  sim::SimRobotConfig sim;
 
   // Registers every field; the registry keeps pointers into this object.
   void register_all(settings::Registry& registry);

@@ -1,5 +1,6 @@
 // perceptd: the perception service (see README.md).
 
+#include <csignal>
 #include <exception>
 #include <iostream>
 
@@ -23,8 +24,12 @@ int main(int argc, char** argv) {
   double duration_s = 0;
   po::options_description desc("Options");
   cli::add_standard_options(desc, standard);
+  std::string sim;
   desc.add_options()("duration", po::value(&duration_s)->default_value(0.0)->value_name("SECONDS"),
-                     "stop after this many seconds; 0 runs until SIGINT or SIGTERM");
+                     "stop after this many seconds; 0 runs until SIGINT or SIGTERM")
+      ("sim", po::value(&sim)->implicit_value("demo")->value_name("SCENARIO"),
+       "run on the built-in simulated robot: the firmware in simavr and the simulated camera\n"
+       "(SCENARIO: a YAML file; default: the built-in demo)");
 
   po::variables_map vm;
   if (auto code = cli::parse(argc, argv, "perceptd",
@@ -35,6 +40,11 @@ int main(int argc, char** argv) {
     return *code;
   }
 
+  if (vm.count("sim")) {
+    config.capture_source = "sim";
+    config.sim.scenario = sim;
+  }
+  std::signal(SIGPIPE, SIG_IGN);  // a vanished peer is an error value, not a crash
   try {
     setup_logging("perceptd", config.log_level);
     spdlog::info("start version={} config={}", kVersion,

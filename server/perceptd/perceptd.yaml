@@ -93,3 +93,60 @@ ir:
     min_cm: 10
     # farthest valid reading, cm [number, default 80]
     max_cm: 80
+capture:
+  # images from: empty none, sim the simulated robot (--sim), a V4L2 device, a video file or a URL [string, default ""]
+  source: ""
+  # image width [non-negative integer, default 640]
+  width_px: 640
+  # image height [non-negative integer, default 480]
+  height_px: 480
+camera:
+  # focal length along x, pixels (at width_px) [number, default 554.3]
+  fx_px: 554.3
+  # focal length along y, pixels (at height_px) [number, default 554.3]
+  fy_px: 554.3
+  # principal point x, pixels [number, default 319.5]
+  cx_px: 319.5
+  # principal point y, pixels [number, default 239.5]
+  cy_px: 239.5
+  # radial distortion, r^2 term (negative: barrel) [number, default -0.08]
+  k1: -0.08
+  # radial distortion, r^4 term [number, default 0.01]
+  k2: 0.01
+head:
+  # pan joint, ahead of the mass centre [number, default 4]
+  pan_x_cm: 4
+  # pan joint, left of the mass centre [number, default 0]
+  pan_y_cm: 0
+  # pan joint, above the floor [number, default 22]
+  pan_z_cm: 22
+  # tilt axis ahead of the pan joint [number, default 1.5]
+  tilt_forward_cm: 1.5
+  # tilt axis above the pan joint [number, default 3]
+  tilt_up_cm: 3
+  # optical centre ahead of the tilt axis [number, default 2]
+  camera_forward_cm: 2
+  # optical centre above the tilt axis [number, default 1]
+  camera_up_cm: 1
+sim:
+  # scenario YAML for --sim; empty or demo: the built-in one [string, default ""]
+  scenario: ""
+  # simulated camera frames per second [number, default 30]
+  fps: 30
+  # percept-avrsim program; empty: the one built or installed with perceptd [string, default ""]
+  avrsim: ""
+  render:
+    # illumination on the field in lux (the paper tests 570..970) [number, default 780]
+    lux: 780
+    # brighter under four lamps, darker between them [boolean, default false]
+    uneven_lighting: false
+    # sensor noise [boolean, default true]
+    noise: true
+    # darker image corners [boolean, default true]
+    vignetting: true
+    # blur moving objects over the exposure time [boolean, default true]
+    motion_blur: true
+    # exposure time, for motion blur [number, default 8]
+    exposure_ms: 8
+    # pass each image through JPEG at this quality (1..100); 0: off [non-negative integer, default 0]
+    jpeg_quality: 0

@@ -2,7 +2,9 @@
 
 #include <chrono>
 #include <csignal>
+#include <atomic>
 #include <functional>
+#include <thread>
 #include <memory>
 #include <string>
 #include <utility>  // Boost 1.74 Asio uses std::exchange without including it
@@ -10,7 +12,9 @@
 #include <boost/asio.hpp>
 #include <spdlog/spdlog.h>
 
+#include "capture/frame_source.hpp"
 #include "link/link.hpp"
+#include "live/sim_robot.hpp"
 
 namespace percept::perceptd {
 
@@ -40,12 +44,75 @@ RunStats Service::run(double duration_s) {
     });
   }
 
+  // The simulated robot (firmware in simavr + simulated camera), a real
+  // camera, or none.
+  const camera::Intrinsics intrinsics = config_.camera.resized(static_cast<int>(config_.capture_width_px),
+                                                              static_cast<int>(config_.capture_height_px));
+  std::unique_ptr<sim::SimRobot> sim_robot;
+  std::unique_ptr<capture::FrameSource> external;
+  capture::FrameSource* source = nullptr;
+  link::LinkConfig link_config = config_.link;
+  if (config_.capture_source == "sim") {
+    sim_robot = std::make_unique<sim::SimRobot>(config_.sim, intrinsics, config_.head);
+    link_config.port = sim_robot->port();
+    source = &sim_robot->camera();
+  } else if (!config_.capture_source.empty()) {
+    external = capture::open_video_capture(config_.capture_source, intrinsics.width_px, intrinsics.height_px);
+    source = external.get();
+  }
+
   // The IR/pan-tilt firmware, when a port is configured.
   std::unique_ptr<link::Link> firmware;
-  if (!config_.link.port.empty()) {
-    firmware = std::make_unique<link::Link>(config_.link);
+  if (!link_config.port.empty()) {
+    firmware = std::make_unique<link::Link>(link_config);
     firmware->start();
   }
+  // The head the camera is on: what the firmware reports it applies.
+  const auto head_pose = [&]() -> std::optional<std::pair<double, double>> {
+    if (!firmware) return std::nullopt;
+    const auto s = firmware->latest();
+    if (!s) return std::nullopt;
+    return std::pair{link_config.firmware.pulse_to_deg(s->pan_pulse_us), link_config.firmware.pulse_to_deg(s->tilt_pulse_us)};
+  };
+  if (sim_robot) sim_robot->camera().set_head_source(head_pose);
+
+  // The camera thread (the paper's vision thread; the pipeline stages will
+  // run here).
+  std::atomic<bool> capturing{source != nullptr};
+  std::atomic<std::uint64_t> frames{0};
+  std::atomic<double> fps{0};
+  std::thread camera_thread;
+  if (source) {
+    camera_thread = std::thread([&] {
+      Micros window_start = monotonic_now_us();
+      std::uint64_t window_frames = 0;
+      while (capturing) {
+        const auto f = source->next(std::chrono::milliseconds(100));
+        if (!f) {
+          if (source->finished()) break;
+          continue;
+        }
+        ++frames;
+        ++window_frames;
+        if (sim_robot && firmware) {  // the scenario says where to look; the firmware moves the head there
+          const auto [pan, tilt] = sim_robot->camera().scripted_head();
+          firmware->set_head(pan, tilt);
+        }
+        const Micros now = monotonic_now_us();
+        if (now - window_start >= 1'000'000) {
+          fps = static_cast<double>(window_frames) * 1e6 / static_cast<double>(now - window_start);
+          window_start = now;
+          window_frames = 0;
+        }
+      }
+    });
+  }
+  const auto camera_state = [&]() -> std::string {
+    if (!source) return "camera=none";
+    std::string out = fmt::format("camera={} frames={} fps={:.1f}", source->describe(), frames.load(), fps.load());
+    if (const auto h = head_pose()) out += fmt::format(" head_deg={:.1f},{:.1f}", h->first, h->second);
+    return out;
+  };
   const auto link_state = [&]() -> std::string {
     if (!firmware) return "link=none";
     const auto s = firmware->stats();
@@ -69,15 +136,18 @@ RunStats Service::run(double duration_s) {
       if (ec) return;
       ++stats.status_lines;
       // Nothing feeds the pipeline yet: say so rather than pretend.
-      spdlog::info("status uptime_s={:.1f} camera=none {} frames=0 clients=0",
-                   static_cast<double>(monotonic_now_us() - start) / 1e6, link_state());
+      spdlog::info("status uptime_s={:.1f} {} {} clients=0", static_cast<double>(monotonic_now_us() - start) / 1e6,
+                   camera_state(), link_state());
       arm_status();
     });
   };
   if (config_.status_interval_s > 0) arm_status();
 
-  spdlog::info("ready robot_id={} pipeline={}", config_.robot_id, firmware ? "link" : "empty");
+  spdlog::info("ready robot_id={} camera={} link={}", config_.robot_id, source ? source->describe() : "none",
+               firmware ? link_config.port : "none");
   io.run();
+  capturing = false;
+  if (camera_thread.joinable()) camera_thread.join();
   if (firmware) firmware->stop();
   stats.uptime_us = monotonic_now_us() - start;
   return stats;

@@ -33,4 +33,7 @@ if(TARGET percept-avrsim)
     COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/percept_link_smoke.sh" "$<TARGET_FILE:percept-link>"
             "$<TARGET_FILE:percept-avrsim>")
   set_tests_properties(PerceptLinkTalksToTheFirmware PROPERTIES TIMEOUT 30 RUN_SERIAL TRUE)
+  add_test(NAME PerceptdRunsTheSimulatedRobot
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/perceptd_sim_test.sh" "$<TARGET_FILE:perceptd>")
+  set_tests_properties(PerceptdRunsTheSimulatedRobot PROPERTIES TIMEOUT 30 RUN_SERIAL TRUE)
 endif()

@@ -1,0 +1,22 @@
+#!/bin/sh
+# perceptd --sim: the whole simulated robot. For 3 s: camera frames at about
+# 30 per second, the link up with reports flowing, and the head following
+# the scenario through the firmware (its angle changes between status lines).
+set -eu
+perceptd="$1"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$perceptd" --sim --duration 3.5 --set log.status_interval_s=1 2> "$tmp/log"
+grep -q "ready robot_id=0 camera=sim" "$tmp/log"
+awk '/ status / {
+       for (i = 1; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }
+       n++; if (n >= 2) { if (v["fps"] < 25 || v["fps"] > 35) bad = bad " fps=" v["fps"];
+                          if (v["link"] != "up") bad = bad " link=" v["link"] }
+       heads[v["head_deg"]] = 1; reports = v["reports"] }
+     END { h = 0; for (k in heads) h++
+           if (n < 3) bad = bad " only " n " status lines"
+           if (reports < 120) bad = bad " reports=" reports
+           if (h < 2) bad = bad " the head did not move"
+           if (bad != "") { print "perceptd --sim:" bad; exit 1 } }' "$tmp/log" || { cat "$tmp/log"; exit 1; }
+grep -q "stop reason=duration" "$tmp/log"
+echo "perceptd --sim test passed"
