@@ -7,6 +7,11 @@ find_program(GUILE_EXECUTABLE NAMES guile-3.0 guile REQUIRED)
 add_test(NAME GuileReadsOurFrameText
   COMMAND sh -c "\"$<TARGET_FILE:frame_text_sample>\" 400 | \"${GUILE_EXECUTABLE}\" --no-auto-compile -s \"${CMAKE_CURRENT_SOURCE_DIR}/read_frames.scm\" 400")
 
+# percept-sim: reproducible datasets, VOC and manifest in agreement.
+add_test(NAME PerceptSimWritesReproducibleDatasets
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/percept_sim_test.sh" "$<TARGET_FILE:percept-sim>")
+set_tests_properties(PerceptSimWritesReproducibleDatasets PROPERTIES TIMEOUT 120)
+
 # perceptd as a process: its --help, --version, --print-config and a short run.
 add_test(NAME PerceptdRunsAndStops
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/perceptd_smoke.sh" "$<TARGET_FILE:perceptd>"

@@ -12,7 +12,8 @@ add_executable(percept_unit_tests
   clock_sync_test.cpp
   ir_calibration_test.cpp
   camera_model_test.cpp
-  render_test.cpp)
+  render_test.cpp
+  world_test.cpp)
 target_link_libraries(percept_unit_tests PRIVATE
   percept_sexp percept_frame_text percept_delimited percept_settings percept_testsupport
   percept_service percept_link percept_firmware_logic percept_ir_model percept_camera percept_render percept_opencv GTest::gtest_main GTest::gmock percept_warnings)
