@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -13,7 +14,7 @@ extern char** environ;
 
 namespace percept::process {
 
-ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, std::size_t max_lines) : max_lines_(max_lines) {
   int in[2], out[2];
   if (::pipe(in) != 0 || ::pipe(out) != 0) throw std::runtime_error("pipe failed");
   posix_spawn_file_actions_t fa;
@@ -84,6 +85,11 @@ void ChildProcess::read_loop() {
     for (auto nl = buf.find('\n'); nl != std::string::npos; nl = buf.find('\n')) {
       lines_.push_back(buf.substr(0, nl));
       buf.erase(0, nl + 1);
+      if (max_lines_ > 0 && lines_.size() > 2 * max_lines_) {  // drop in batches, not per line
+        const std::size_t old = lines_.size() - max_lines_;
+        lines_.erase(lines_.begin(), lines_.begin() + static_cast<std::ptrdiff_t>(old));
+        dropped_ += old;
+      }
     }
     cv_.notify_all();
   }
@@ -96,17 +102,16 @@ std::optional<std::string> ChildProcess::wait_for(const std::function<bool(const
                                                   std::chrono::milliseconds timeout, std::size_t from) {
   std::unique_lock lock(mutex_);
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  std::size_t i = from;
+  std::size_t i = from;  // counts dropped lines too
+  const auto scan = [&]() -> std::optional<std::string> {
+    for (i = std::max(i, dropped_); i < dropped_ + lines_.size(); ++i) {
+      if (pred(lines_[i - dropped_])) return lines_[i - dropped_];
+    }
+    return std::nullopt;
+  };
   for (;;) {
-    for (; i < lines_.size(); ++i) {
-      if (pred(lines_[i])) return lines_[i];
-    }
-    if (eof_ || cv_.wait_until(lock, deadline) == std::cv_status::timeout) {
-      for (; i < lines_.size(); ++i) {
-        if (pred(lines_[i])) return lines_[i];
-      }
-      return std::nullopt;
-    }
+    if (auto hit = scan()) return hit;
+    if (eof_ || cv_.wait_until(lock, deadline) == std::cv_status::timeout) return scan();
   }
 }
 
@@ -117,7 +122,7 @@ std::vector<std::string> ChildProcess::lines() const {
 
 std::size_t ChildProcess::line_count() const {
   std::lock_guard lock(mutex_);
-  return lines_.size();
+  return dropped_ + lines_.size();
 }
 
 bool ChildProcess::running() {

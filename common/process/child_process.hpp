@@ -18,13 +18,15 @@ namespace percept::process {
 
 class ChildProcess {
  public:
-  explicit ChildProcess(const std::vector<std::string>& argv);
+  // Keeps at most `max_lines` of its output (the oldest go first); 0: all.
+  explicit ChildProcess(const std::vector<std::string>& argv, std::size_t max_lines = 0);
   ~ChildProcess();  // closes stdin, waits 2 s, then kills
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
   void send_line(const std::string& line);
   // Waits for a line (any seen so far, from index `from` on) matching `pred`.
+  // Indices count every line the child printed, dropped ones included.
   std::optional<std::string> wait_for(const std::function<bool(const std::string&)>& pred,
                                       std::chrono::milliseconds timeout, std::size_t from = 0);
   std::vector<std::string> lines() const;
@@ -43,6 +45,8 @@ class ChildProcess {
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::vector<std::string> lines_;
+  std::size_t max_lines_ = 0;
+  std::size_t dropped_ = 0;  // lines dropped from the front
   bool eof_ = false;
   bool reaped_ = false;
   int exit_status_ = -1;

@@ -11,6 +11,7 @@ class VideoCaptureSource final : public FrameSource {
  public:
   VideoCaptureSource(const std::string& source, int w, int h) : name_(source) {
     const bool index = !source.empty() && source.find_first_not_of("0123456789") == std::string::npos;
+    live_ = index || source.rfind("/dev/", 0) == 0 || source.find("://") != std::string::npos;
     const bool ok = index ? cap_.open(std::stoi(source), cv::CAP_V4L2) : cap_.open(source);
     if (!ok) throw std::runtime_error("camera: cannot open '" + source + "'");
     if (w > 0) cap_.set(cv::CAP_PROP_FRAME_WIDTH, w);
@@ -20,9 +21,12 @@ class VideoCaptureSource final : public FrameSource {
   std::optional<CameraFrame> next(std::chrono::milliseconds) override {
     CameraFrame f;
     if (!cap_.read(f.image) || f.image.empty()) {
-      finished_ = true;
+      // A file has ended; a device or stream may only have hiccuped: it has
+      // ended after many failed reads in a row.
+      if (!live_ || ++failures_ > 100) finished_ = true;
       return std::nullopt;
     }
+    failures_ = 0;
     f.t_capture_us = monotonic_now_us();
     f.number = ++count_;
     return f;
@@ -35,6 +39,8 @@ class VideoCaptureSource final : public FrameSource {
   cv::VideoCapture cap_;
   std::uint64_t count_ = 0;
   bool finished_ = false;
+  bool live_ = false;
+  int failures_ = 0;
 };
 
 }  // namespace

@@ -7,7 +7,7 @@ namespace percept::sim {
 SimCamera::SimCamera(Scenario scenario, Renderer renderer, RenderOptions options, double fps, std::uint64_t seed)
     : scenario_(std::move(scenario)), renderer_(std::move(renderer)), options_(options), period_us_(1e6 / fps),
       seed_(seed) {
-  options_.lux = scenario_.lux;
+  options_.lux = scenario_.lux.value_or(options_.lux);
 }
 
 std::pair<double, double> SimCamera::scripted_head() const {

@@ -40,7 +40,9 @@ SimRobot::SimRobot(const SimRobotConfig& config, const camera::Intrinsics& intri
                                                                              : Scenario::load(config.scenario);
   port_ = (fs::temp_directory_path() / ("percept-sim-firmware-" + std::to_string(::getpid()))).string();
   const std::string avrsim = find_avrsim(config.avrsim);
-  firmware_ = std::make_unique<process::ChildProcess>(std::vector<std::string>{avrsim, "--set", "pty.link=" + port_});
+  // It prints an event per servo change and host frame: keep only the last few.
+  firmware_ = std::make_unique<process::ChildProcess>(std::vector<std::string>{avrsim, "--set", "pty.link=" + port_},
+                                                      256);
   if (!firmware_->wait_for([](const std::string& l) { return l.rfind("pty ", 0) == 0; }, std::chrono::seconds(5))) {
     throw std::runtime_error(avrsim + " did not start (no pty)");
   }

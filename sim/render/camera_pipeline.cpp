@@ -40,6 +40,7 @@ void motion_blur(cv::Mat& radiance, const Scene& scene, const RenderedFrame& fra
                                                     len + static_cast<int>(std::lround(d.y()))),
              cv::Scalar(1.0), 1, cv::LINE_AA);
     kernel /= cv::sum(kernel)[0];
+    cv::flip(kernel, kernel, -1);  // filter2D correlates: flipped, the streak trails behind the motion
     const cv::Rect roi = cv::Rect(t.box.x - len, t.box.y - len, t.box.width + 2 * len, t.box.height + 2 * len) &
                          cv::Rect(0, 0, radiance.cols, radiance.rows);
     cv::Mat patch = radiance(roi);

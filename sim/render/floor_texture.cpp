@@ -80,8 +80,9 @@ FloorTexture::FloorTexture(const FieldSpec& f, std::uint64_t seed) {
 }
 
 cv::Vec3f FloorTexture::at(double x, double y) const {
-  const double u = (x - x0_) / kCmPerTexel - 0.5;
-  const double v = (-y - y0_) / kCmPerTexel - 0.5;
+  // Texel (i, j) is drawn with its centre at (x0 + i k, Y - j k): no half-texel shift.
+  const double u = (x - x0_) / kCmPerTexel;
+  const double v = (-y - y0_) / kCmPerTexel;
   const int iu = static_cast<int>(std::floor(u)), iv = static_cast<int>(std::floor(v));
   if (iu < 0 || iv < 0 || iu + 1 >= tex_.cols || iv + 1 >= tex_.rows) return {0.33f, 0.34f, 0.35f};  // concrete
   const float fu = static_cast<float>(u - iu), fv = static_cast<float>(v - iv);

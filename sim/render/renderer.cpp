@@ -59,8 +59,18 @@ cv::Rect screen_box(const Body& b, const camera::CameraModel& cam, const Eigen::
   }
   double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
   const double r2_max = k.k1 < 0 ? 1.0 / (3.0 * -k.k1) : 4.0;
-  for (int i = 0; i < 8; ++i) {
-    const Eigen::Vector3d p(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+  // Corners and points along the 12 edges: barrel distortion bows straight
+  // edges outward past the corners.
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 8; ++i) pts.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+  for (std::size_t i = 0; i < 8; ++i) {
+    for (std::size_t j = i + 1; j < 8; ++j) {
+      const std::size_t diff = i ^ j;
+      if (diff != 1 && diff != 2 && diff != 4) continue;  // an edge
+      for (int s = 1; s < 8; ++s) pts.push_back(pts[i] + (pts[j] - pts[i]) * (s / 8.0));
+    }
+  }
+  for (const auto& p : pts) {
     const Eigen::Vector3d q = c_T_w * p;
     if (q.z() <= 1e-3) return all;
     const double r2 = (q.x() * q.x() + q.y() * q.y()) / (q.z() * q.z());
@@ -222,7 +232,7 @@ void Renderer::shade_rows(int r0, int r1, const World& world, const Scene& scene
         const Eigen::Vector3d p = o + best * d;
         const double diffuse = std::max(0.0, normal.dot(kToLight));
         col = cv::Vec3f(0.70f, 0.72f, 0.72f) * static_cast<float>((0.45 + 0.55 * diffuse) * light_at(p.x(), p.y(), opt.uneven_lighting));
-      } else if (best < kInf) {
+      } else if (best < kInf && std::fabs(o.x() + best * d.x()) < room_x && std::fabs(o.y() + best * d.y()) < room_y) {
         const Eigen::Vector3d p = o + best * d;
         col = floor_.at(p.x(), p.y());
         float shade = 1.0f;

@@ -36,6 +36,7 @@ int write_map(const SimSettings& s, const CommandOptions& o, const std::string& 
   for (double tilt : o.tilts) {
     for (const auto& g : grid) {
       World w;  // an empty field: our robot, the ball on the map, nothing else
+      w.field = s.field;
       w.self.pose = {-120, 0, 0};
       w.self.pan_deg = 0;
       w.self.tilt_deg = tilt;

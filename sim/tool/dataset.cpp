@@ -30,7 +30,7 @@ int run_dataset(const SimSettings& s, const CommandOptions& o) {
       for (int k = r.start; k < r.end; ++k) {
         const std::uint32_t i = start + static_cast<std::uint32_t>(k);
         const std::uint64_t seed = static_cast<std::uint64_t>(s.seed) * 1'000'003ULL + i;
-        const World w = random_world(seed);
+        const World w = random_world(seed, {}, s.field);
         RenderOptions opt = s.render;
         opt.lux = o.lux[i % o.lux.size()];
         opt.threads = 1;

@@ -12,7 +12,7 @@
 namespace percept::sim {
 
 int run_frame(const SimSettings& s, const CommandOptions& o) {
-  const World w = o.random ? random_world(s.seed) : demo_world();
+  const World w = o.random ? random_world(s.seed, {}, s.field) : demo_world(s.field);
   RenderOptions opt = s.render;
   opt.lux = o.lux.front();
   opt.threads = static_cast<int>(s.threads);

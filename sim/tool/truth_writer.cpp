@@ -58,7 +58,8 @@ std::string manifest_line(const std::string& image, double lux, std::uint64_t se
                   "%s{\"kind\": \"%s\", \"team\": \"%s\", \"id\": %d, \"box\": [%d, %d, %d, %d], "
                   "\"centroid_px\": [%.2f, %.2f], \"visible_fraction\": %.4f, \"bearing_deg\": %.4f, "
                   "\"range_cm\": %.3f, \"must_find\": %s}",
-                  first ? "" : ", ", kind_name(t.kind).c_str(), team_name(t.team).c_str(), t.id, t.box.x, t.box.y,
+                  first ? "" : ", ", kind_name(t.kind).c_str(),
+                  t.kind == Kind::kBall || t.kind == Kind::kObstacle ? "none" : team_name(t.team).c_str(), t.id, t.box.x, t.box.y,
                   t.box.width, t.box.height, t.centroid.x, t.centroid.y, t.visible_fraction, t.bearing_deg,
                   t.range_cm, must_find(t) ? "true" : "false");
     j << buf;

@@ -18,6 +18,7 @@ namespace fs = std::filesystem;
 
 int run_video(const SimSettings& s, const CommandOptions& o) {
   Scenario sc = o.scenario.empty() ? Scenario::demo() : Scenario::load(o.scenario);
+  sc.world.field = s.field;
   const double duration = o.duration_s > 0 ? o.duration_s : sc.duration_s;
   const bool avi = fs::path(o.out).extension() == ".avi";
   const fs::path dir = avi ? fs::path(o.out).parent_path() : fs::path(o.out);
@@ -34,7 +35,7 @@ int run_video(const SimSettings& s, const CommandOptions& o) {
   }
   std::ofstream truth(avi ? fs::path(o.out).replace_extension(".jsonl") : dir / "truth.jsonl");
   RenderOptions opt = s.render;
-  opt.lux = sc.lux;
+  opt.lux = sc.lux.value_or(opt.lux);
   opt.threads = static_cast<int>(s.threads);
   const int frames = static_cast<int>(duration * o.fps);
   for (int i = 0; i < frames; ++i) {

@@ -46,7 +46,7 @@ Scenario Scenario::from_yaml(const std::string& yaml, const std::string& origin)
   try {
     const YAML::Node root = YAML::Load(yaml);
     s.duration_s = num(root, "duration_s", s.duration_s);
-    s.lux = num(root, "lux", s.lux);
+    if (root["lux"]) s.lux = root["lux"].as<double>();
     if (const auto me = root["self"]) {
       auto& self = s.world.self;
       self.pose = {num(me, "x", self.pose.x_cm), num(me, "y", self.pose.y_cm), num(me, "heading", self.pose.heading_deg)};

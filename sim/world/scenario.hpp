@@ -11,6 +11,7 @@
 //
 // Every key is optional; what is left out keeps the demo world's value.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,7 @@ struct HeadKey {
 struct Scenario {
   World world;
   double duration_s = 10;
-  double lux = 780;
+  std::optional<double> lux;  // the scenario's illumination; none: the render setting's
   std::vector<HeadKey> head;  // scripted head pose (when no firmware drives it)
 
   // Head pose at time t from the keyframes (the world's if there are none).

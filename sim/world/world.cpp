@@ -16,8 +16,8 @@ Pose pose_at(const std::vector<Waypoint>& path, double t, const Pose& fallback) 
       const auto& a = path[i - 1];
       const auto& b = path[i];
       const double f = (t - a.t_s) / (b.t_s - a.t_s);
-      return {a.x_cm + f * (b.x_cm - a.x_cm), a.y_cm + f * (b.y_cm - a.y_cm),
-              a.heading_deg + f * (b.heading_deg - a.heading_deg)};
+      const double turn = std::remainder(b.heading_deg - a.heading_deg, 360.0);  // the short way round
+      return {a.x_cm + f * (b.x_cm - a.x_cm), a.y_cm + f * (b.y_cm - a.y_cm), a.heading_deg + f * turn};
     }
   }
   const auto& l = path.back();

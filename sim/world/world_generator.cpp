@@ -45,8 +45,9 @@ void add_off_field_things(World& w, std::mt19937_64& rng, int n) {
 
 }  // namespace
 
-World demo_world() {
+World demo_world(const FieldSpec& field) {
   World w;
+  w.field = field;
   w.self.pose = {-90, -10, 5};
   w.self.pan_deg = 0;
   w.self.tilt_deg = 18;
@@ -74,10 +75,11 @@ World demo_world() {
   return w;
 }
 
-World random_world(std::uint64_t seed, const RandomWorldOptions& o) {
+World random_world(std::uint64_t seed, const RandomWorldOptions& o, const FieldSpec& field) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
   World w;
+  w.field = field;
   const double L = w.field.length_cm / 2, W = w.field.width_cm / 2;
   w.self.pose = {(u(rng) * 2 - 1) * (L - 40), (u(rng) * 2 - 1) * (W - 40), u(rng) * 360 - 180};
   w.self.team = u(rng) < 0.5 ? Team::kYellow : Team::kBlue;
@@ -115,7 +117,10 @@ World random_world(std::uint64_t seed, const RandomWorldOptions& o) {
   const int obstacles = static_cast<int>(u(rng) * (o.obstacles_max + 1));
   for (int i = 0; i < obstacles; ++i) {
     const Eigen::Vector2d p = in_view(40, far, far + 150);
-    w.obstacles.push_back({p, 8 + u(rng) * 6, 20 + u(rng) * 15, {0.35f, 0.35f, 0.38f}});
+    const double radius = 8 + u(rng) * 6;
+    bool clear = (p - w.ball.pos_cm).norm() > radius + 5;
+    for (const auto& r : w.robots) clear = clear && (p - Eigen::Vector2d(r.pose.x_cm, r.pose.y_cm)).norm() > radius + 11;
+    if (clear) w.obstacles.push_back({p, radius, 20 + u(rng) * 15, {0.35f, 0.35f, 0.38f}});
   }
   add_off_field_things(w, rng, static_cast<int>(u(rng) * (o.distractors_max + 1)));
   return w;

@@ -11,7 +11,7 @@ namespace percept::sim {
 // Our robot near its own half, the ball ahead, two teammates, three
 // opponents, an obstacle, and things beyond the wall (an orange bucket, a
 // robot-like box, a pair of feet).
-World demo_world();
+World demo_world(const FieldSpec& field = {});
 
 struct RandomWorldOptions {
   int robots_min = 1, robots_max = 5;
@@ -22,6 +22,6 @@ struct RandomWorldOptions {
 
 // Same seed, same world. The head pose is drawn too (pan -30..30, tilt
 // 15..65 degrees); most objects land in front of the camera.
-World random_world(std::uint64_t seed, const RandomWorldOptions& options = {});
+World random_world(std::uint64_t seed, const RandomWorldOptions& options = {}, const FieldSpec& field = {});
 
 }  // namespace percept::sim

@@ -2,15 +2,20 @@
 # perceptd --sim: the whole simulated robot. For 3 s: camera frames at about
 # 30 per second, the link up with reports flowing, and the head following
 # the scenario through the firmware (its angle changes between status lines).
+# Under a sanitizer the renderer is several times slower: then frames must
+# only keep coming (the speed is the benchmark's business).
 set -eu
 perceptd="$1"
+sanitizer="${2:-}"
+min_fps=25
+[ -n "$sanitizer" ] && min_fps=2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$perceptd" --sim --duration 3.5 --set log.status_interval_s=1 2> "$tmp/log"
 grep -q "ready robot_id=0 camera=sim" "$tmp/log"
-awk '/ status / {
+awk -v min_fps="$min_fps" '/ status / {
        for (i = 1; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }
-       n++; if (n >= 2) { if (v["fps"] < 25 || v["fps"] > 35) bad = bad " fps=" v["fps"];
+       n++; if (n >= 2) { if (v["fps"] < min_fps || v["fps"] > 35) bad = bad " fps=" v["fps"];
                           if (v["link"] != "up") bad = bad " link=" v["link"] }
        heads[v["head_deg"]] = 1; reports = v["reports"] }
      END { h = 0; for (k in heads) h++

@@ -89,6 +89,7 @@ TEST(Scenario, LoadsYamlAndNamesTheFileOnErrors) {
       "s.yaml");
   EXPECT_EQ(s.duration_s, 5);
   EXPECT_EQ(s.lux, 600);
+  EXPECT_FALSE(Scenario::from_yaml("duration_s: 2\n", "x.yaml").lux.has_value());
   EXPECT_EQ(s.world.self.pose.heading_deg, 30);
   ASSERT_EQ(s.world.robots.size(), 1u);
   EXPECT_EQ(s.world.robots[0].team, Team::kYellow);
