@@ -84,7 +84,7 @@ World random_world(std::uint64_t seed, const RandomWorldOptions& o, const FieldS
   w.self.pose = {(u(rng) * 2 - 1) * (L - 40), (u(rng) * 2 - 1) * (W - 40), u(rng) * 360 - 180};
   w.self.team = u(rng) < 0.5 ? Team::kYellow : Team::kBlue;
   w.self.pan_deg = (u(rng) * 2 - 1) * 30;
-  w.self.tilt_deg = 15 + u(rng) * 50;
+  w.self.tilt_deg = 12 + u(rng) * 43;  // 12..55 degrees
   const double a0 = (w.self.pose.heading_deg + w.self.pan_deg) * M_PI / 180;
   // Something in view: along the camera's direction, 15..200 cm out.
   const auto in_view = [&](double spread_deg, double near, double far) {
@@ -95,7 +95,11 @@ World random_world(std::uint64_t seed, const RandomWorldOptions& o, const FieldS
     return Eigen::Vector2d(std::clamp(w.self.pose.x_cm + d * std::cos(a), -X, X),
                            std::clamp(w.self.pose.y_cm + d * std::sin(a), -Y, Y));
   };
-  const double near = 12 + 4 * w.self.tilt_deg / 10, far = 40 + 2500 / w.self.tilt_deg;
+  // The floor the camera sees: from its height (~26 cm) and its vertical
+  // half field of view (~22 degrees, kept a little inside).
+  const double deg = M_PI / 180, cam_z = 26, half = 20;
+  const double near = 6 + cam_z / std::tan(std::min(w.self.tilt_deg + half, 85.0) * deg);
+  const double far = w.self.tilt_deg > half + 3 ? cam_z / std::tan((w.self.tilt_deg - half) * deg) : 250.0;
   w.ball.pos_cm = in_view(28, near, far);
   if (u(rng) < o.ball_moving_probability) {
     const double a = u(rng) * 2 * M_PI, v = 50 + u(rng) * 250;

@@ -21,7 +21,7 @@ struct RandomWorldOptions {
 };
 
 // Same seed, same world. The head pose is drawn too (pan -30..30, tilt
-// 15..65 degrees); most objects land in front of the camera.
+// 12..55 degrees); the ball and most robots land on the floor the camera sees.
 World random_world(std::uint64_t seed, const RandomWorldOptions& options = {}, const FieldSpec& field = {});
 
 }  // namespace percept::sim
