@@ -111,7 +111,11 @@ void Registry::load_string(const std::string& yaml, const std::string& origin) {
   }
   if (root.IsNull()) return;  // empty file: all defaults
   if (!root.IsMap()) throw SettingsError(origin + ": expected a map of settings at the top level");
-  load_node(root, "", origin);
+  try {
+    load_node(root, "", origin);
+  } catch (const YAML::Exception& e) {  // e.g. a key that is itself a list or a map
+    throw SettingsError(origin + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
 }
 
 void Registry::load_file(const std::string& path) {

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path root = argv[1];
-  for (const char* sub : {"sexp", "frame_text", "delimited", "link"}) fs::create_directories(root / sub);
+  for (const char* sub : {"sexp", "frame_text", "delimited", "link", "settings"}) fs::create_directories(root / sub);
   using percept::frame_text::Dialect;
   for (int i = 0; i < 12; ++i) {
     percept::testing::RandomFrameOptions opt;
@@ -61,6 +61,8 @@ int main(int argc, char** argv) {
     put(root / "link", 0, stream);
     put(root / "link", 1, std::string("\x05garbage\x00") + stream);
   }
+  put(root / "settings", 0, "a:\n  flag: true\n  b:\n    i64: -5\nu32: 7\nd: 1.5\ns: text\nc: b\n");
+  put(root / "settings", 1, "{a: {flag: no}, u32: [1, 2], ? [x] : y}\n");
   const char* commands[] = {"(subscribe (format sexp) (transport tcp))", "(head 10.5 -20)", "(ping)",
                             "(error too_deep \"x\")", "(a \"esc\\\"aped\" ; comment\n b)"};
   int i = 100;

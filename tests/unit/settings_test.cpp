@@ -78,6 +78,8 @@ TEST(Settings, ErrorsNameTheFileLineAndKey) {
   EXPECT_NE(error_of([&] { r.load_string("mode: medium\n"); }).find("fast|slow"), std::string::npos);
   EXPECT_NE(error_of([&] { r.load_string("name: [a, b]\n"); }), "no error");
   EXPECT_NE(error_of([&] { r.load_string("- a\n- b\n"); }), "no error");
+  EXPECT_NE(error_of([&] { r.load_string("? [x, y]\n: 3\n", "k.yaml"); }).find("k.yaml"), std::string::npos)
+      << "a key that is a list";
   EXPECT_NE(error_of([&] { r.load_string("a: [unclosed\n"); }).find("not valid YAML"), std::string::npos);
   EXPECT_NE(error_of([&] { r.load_file("/nonexistent/percept.yaml"); }).find("cannot open"),
             std::string::npos);
