@@ -1,4 +1,5 @@
 add_subdirectory(capture)
+add_subdirectory(vision)
 add_subdirectory(link)
 add_subdirectory(perceptd)
 add_subdirectory(link_tool)
