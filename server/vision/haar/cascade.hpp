@@ -1,0 +1,54 @@
+#pragma once
+// Cascade: a rejection cascade of boosted decision-stump stages over
+// Haar-like features, evaluated exactly as OpenCV 4.6's CascadeClassifier
+// evaluates the same cascade file (cascade_xml.hpp), so that our detector
+// and cv::CascadeClassifier make the same decision for every window:
+//
+// - the window's contrast is its standard deviation over the window shrunk
+//   by one pixel on each side; a window whose contrast is 10 grey levels or
+//   less is rejected outright (OpenCV's flat-window rule);
+// - a feature's value is its weighted rectangle sum divided by
+//   (contrast x that area), in single precision;
+// - a stump adds `left` if the value is below its threshold, else `right`;
+// - a stage passes when its sum reaches the stage threshold.
+
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vision/haar/haar_feature.hpp"
+
+namespace percept::vision {
+
+struct Stump {
+  int feature = 0;  // index into Cascade::features
+  float threshold = 0;
+  float left = 0;   // value < threshold
+  float right = 0;  // value >= threshold
+};
+
+struct Stage {
+  std::vector<Stump> stumps;
+  float threshold = 0;
+};
+
+struct Cascade {
+  cv::Size window{20, 20};
+  std::vector<HaarFeature> features;
+  std::vector<Stage> stages;
+
+  // The factor a raw feature value is multiplied by at this window, or 0
+  // if OpenCV would reject the window as flat.
+  float norm_factor(const IntegralImage& ii, cv::Point origin) const;
+  // Normalised feature value.
+  float feature_value(int feature, const IntegralImage& ii, cv::Point origin, float norm) const;
+  // Number of stages passed (== stages.size() when the window is accepted);
+  // -1 for a flat window.
+  int stages_passed(const IntegralImage& ii, cv::Point origin) const;
+  bool accepts(const IntegralImage& ii, cv::Point origin) const {
+    return stages_passed(ii, origin) == static_cast<int>(stages.size());
+  }
+};
+
+}  // namespace percept::vision
