@@ -42,3 +42,8 @@ if(TARGET percept-avrsim)
     COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/perceptd_sim_test.sh" "$<TARGET_FILE:perceptd>" "${PERCEPT_SANITIZE}")
   set_tests_properties(PerceptdRunsTheSimulatedRobot PROPERTIES TIMEOUT 30 RUN_SERIAL TRUE)
 endif()
+
+# Train a tiny cascade on simulated balls and find the ball in new images.
+add_executable(haar_train_detect_test haar_train_detect_test.cpp)
+target_link_libraries(haar_train_detect_test PRIVATE percept_haar percept_render GTest::gtest_main percept_warnings)
+gtest_discover_tests(haar_train_detect_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)

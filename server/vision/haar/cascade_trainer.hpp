@@ -1,0 +1,49 @@
+#pragma once
+// The cascade trainer (OpenCV 4.6 ships no trainer): stage after stage of
+// Gentle AdaBoost on a seeded random subset of the Haar features, each stage
+// trained on the positives the cascade still accepts and on negatives
+// mined from background images by running the partial cascade (hard
+// negatives, as Viola and Jones do). Seeded and reproducible: the same
+// inputs and seed give the same cascade whatever the number of threads.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vision/haar/boost.hpp"
+#include "vision/haar/cascade.hpp"
+
+namespace percept::vision {
+
+struct CascadeTrainOptions {
+  cv::Size window{20, 20};
+  int stages = 15;  // the paper's 15
+  StageOptions stage;
+  int negatives_per_stage = 0;  // 0: twice the positives
+  int max_features = 6000;      // a random subset of the full set, per cascade
+  std::uint64_t seed = 1;
+  long max_negative_draws = 3'000'000;  // background windows tried per stage before stopping
+};
+
+struct StageReport {
+  int stage = 0;
+  int positives = 0, negatives = 0;
+  StageStats stats;
+  double background_acceptance = 0;  // share of random background windows the cascade accepted before this stage
+  double seconds = 0;
+};
+
+// `positives`: grey crops of the object at the window size (CV_8UC1).
+// `backgrounds`: grey images without the object, any size >= the window.
+// `progress` (may be empty) gets a line per stage.
+Cascade train_cascade(const std::vector<cv::Mat>& positives, const std::vector<cv::Mat>& backgrounds,
+                      const CascadeTrainOptions& options, std::vector<StageReport>* report = nullptr,
+                      const std::function<void(const StageReport&)>& progress = {});
+
+// Keeps only the features some stump uses (renumbering the stumps).
+void compact_features(Cascade& cascade);
+
+}  // namespace percept::vision
