@@ -1,1 +1,2 @@
 add_subdirectory(haar)
+add_subdirectory(dataset)

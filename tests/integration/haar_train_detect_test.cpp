@@ -35,7 +35,8 @@ TEST(HaarTrainDetect, ATinyCascadeTrainedOnSimulatedBallsFindsTheBall) {
   const Renderer r({}, {}, FieldSpec{});
   RenderOptions opt;
   const cv::Size win(20, 20);
-  std::vector<cv::Mat> positives, backgrounds;
+  std::vector<cv::Mat> positives;
+  std::vector<Background> backgrounds;
   for (std::uint64_t seed = 1; positives.size() < 240 && seed < 2000; ++seed) {
     World w = random_world(seed);
     const RenderedFrame f = r.render(w, opt, seed);
@@ -53,7 +54,7 @@ TEST(HaarTrainDetect, ATinyCascadeTrainedOnSimulatedBallsFindsTheBall) {
     }
     if (seed % 4 == 0 && backgrounds.size() < 40) {  // the same kind of scene without the ball
       w.ball.pos_cm = {w.self.pose.x_cm, w.self.pose.y_cm};  // under our robot: out of sight
-      backgrounds.push_back(grey(r.render(w, opt, seed + 7).image));
+      backgrounds.push_back({grey(r.render(w, opt, seed + 7).image), {}});
     }
   }
   ASSERT_GE(positives.size(), 200u);

@@ -32,7 +32,7 @@ void compact_features(Cascade& c) {
   c.features = std::move(kept);
 }
 
-Cascade train_cascade(const std::vector<cv::Mat>& positives, const std::vector<cv::Mat>& backgrounds,
+Cascade train_cascade(const std::vector<cv::Mat>& positives, const std::vector<Background>& backgrounds,
                       const CascadeTrainOptions& opt, std::vector<StageReport>* report,
                       const std::function<void(const StageReport&)>& progress) {
   if (positives.empty() || backgrounds.empty()) throw std::invalid_argument("train_cascade needs positives and backgrounds");
@@ -78,12 +78,16 @@ Cascade train_cascade(const std::vector<cv::Mat>& positives, const std::vector<c
     cv::Mat crop;
     while (static_cast<int>(negs.size()) < want_neg && draws < opt.max_negative_draws) {
       ++draws;
-      const cv::Mat& bg = backgrounds[pick(rng)];
+      const Background& b = backgrounds[pick(rng)];
+      const cv::Mat& bg = b.grey;
       const double max_scale = std::min(static_cast<double>(bg.cols) / opt.window.width, static_cast<double>(bg.rows) / opt.window.height);
       if (max_scale < 1) continue;
       const double scale = std::exp(u(rng) * std::log(std::min(max_scale, 12.0)));
       const cv::Size sz(static_cast<int>(opt.window.width * scale), static_cast<int>(opt.window.height * scale));
       const cv::Rect r(static_cast<int>(u(rng) * (bg.cols - sz.width)), static_cast<int>(u(rng) * (bg.rows - sz.height)), sz.width, sz.height);
+      bool clear = true;  // no more than a fifth of the window on an object of the class
+      for (const auto& a : b.avoid) clear = clear && (r & a).area() * 5 < r.area();
+      if (!clear) continue;
       cv::resize(bg(r), crop, opt.window, 0, 0, cv::INTER_AREA);
       Sample s{IntegralImage(crop), 0};
       s.norm = c.norm_factor(s.ii, {0, 0});

@@ -36,10 +36,16 @@ struct StageReport {
   double seconds = 0;
 };
 
+// A grey image to mine negatives from, and boxes of the object class in it
+// that negative windows must stay clear of.
+struct Background {
+  cv::Mat grey;
+  std::vector<cv::Rect> avoid;
+};
+
 // `positives`: grey crops of the object at the window size (CV_8UC1).
-// `backgrounds`: grey images without the object, any size >= the window.
 // `progress` (may be empty) gets a line per stage.
-Cascade train_cascade(const std::vector<cv::Mat>& positives, const std::vector<cv::Mat>& backgrounds,
+Cascade train_cascade(const std::vector<cv::Mat>& positives, const std::vector<Background>& backgrounds,
                       const CascadeTrainOptions& options, std::vector<StageReport>* report = nullptr,
                       const std::function<void(const StageReport&)>& progress = {});
 

@@ -1,0 +1,33 @@
+#pragma once
+// PASCAL VOC datasets: a folder with JPEGImages/ (any image format OpenCV
+// reads), Annotations/*.xml and optionally ImageSets/Main/<set>.txt. The
+// format percept-sim writes and most labelling tools export, so users can
+// train on real images of their own field the same way.
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace percept::vision {
+
+struct VocObject {
+  std::string name;   // the class as written
+  cv::Rect box;       // 0-based, exclusive right/bottom
+  bool difficult = false;
+  bool truncated = false;
+};
+
+struct VocImage {
+  std::string image_path;
+  cv::Size size;
+  std::vector<VocObject> objects;
+};
+
+// Reads every annotation of `image_set` (ImageSets/Main/<set>.txt), or every
+// file in Annotations/ when that list does not exist. Throws
+// std::runtime_error naming the file for a missing folder or a malformed
+// annotation.
+std::vector<VocImage> read_voc(const std::string& root, const std::string& image_set = "all");
+
+}  // namespace percept::vision
