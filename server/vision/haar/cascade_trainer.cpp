@@ -70,28 +70,52 @@ Cascade train_cascade(const std::vector<cv::Mat>& positives, const std::vector<B
     for (const auto& s : pos) {
       if (accepted(s)) p_stage.push_back(&s);
     }
-    // Hard negatives: random background windows the cascade still accepts.
+    // Hard negatives: background windows the cascade still accepts, drawn
+    // from the backgrounds' image pyramids (one resize and one integral image
+    // per scale, then many random windows) in a seeded random order, taking
+    // at most a few from each scale of each image for variety.
     std::vector<Sample> negs;
     long draws = 0;
-    std::uniform_int_distribution<std::size_t> pick(0, backgrounds.size() - 1);
-    std::uniform_real_distribution<double> u(0, 1);
-    cv::Mat crop;
-    while (static_cast<int>(negs.size()) < want_neg && draws < opt.max_negative_draws) {
-      ++draws;
-      const Background& b = backgrounds[pick(rng)];
-      const cv::Mat& bg = b.grey;
-      const double max_scale = std::min(static_cast<double>(bg.cols) / opt.window.width, static_cast<double>(bg.rows) / opt.window.height);
-      if (max_scale < 1) continue;
-      const double scale = std::exp(u(rng) * std::log(std::min(max_scale, 12.0)));
-      const cv::Size sz(static_cast<int>(opt.window.width * scale), static_cast<int>(opt.window.height * scale));
-      const cv::Rect r(static_cast<int>(u(rng) * (bg.cols - sz.width)), static_cast<int>(u(rng) * (bg.rows - sz.height)), sz.width, sz.height);
-      bool clear = true;  // no more than a fifth of the window on an object of the class
-      for (const auto& a : b.avoid) clear = clear && (r & a).area() * 5 < r.area();
-      if (!clear) continue;
-      cv::resize(bg(r), crop, opt.window, 0, 0, cv::INTER_AREA);
-      Sample s{IntegralImage(crop), 0};
-      s.norm = c.norm_factor(s.ii, {0, 0});
-      if (s.norm > 0 && accepted(s)) negs.push_back(std::move(s));
+    std::vector<std::size_t> order(backgrounds.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    const int per_scale = std::max(1, want_neg / 40);
+    cv::Mat scaled;
+    for (std::size_t pass = 0; static_cast<int>(negs.size()) < want_neg && draws < opt.max_negative_draws && pass < 8; ++pass) {
+      for (std::size_t bi : order) {
+        if (static_cast<int>(negs.size()) >= want_neg || draws >= opt.max_negative_draws) break;
+        const Background& b = backgrounds[bi];
+        std::uniform_real_distribution<double> u(0, 1);
+        const double max_scale = std::min({12.0, static_cast<double>(b.grey.cols) / opt.window.width,
+                                           static_cast<double>(b.grey.rows) / opt.window.height});
+        if (max_scale < 1) continue;
+        for (int visit = 0; visit < 3 && static_cast<int>(negs.size()) < want_neg; ++visit) {
+          const double scale = std::exp(u(rng) * std::log(max_scale));  // log-uniform: every object size alike
+          const cv::Size sz(static_cast<int>(b.grey.cols / scale), static_cast<int>(b.grey.rows / scale));
+          if (sz.width < opt.window.width || sz.height < opt.window.height) continue;
+          cv::resize(b.grey, scaled, sz, 0, 0, cv::INTER_AREA);
+          const IntegralImage ii(scaled);
+          // Random windows of this scale (not a raster: neighbours are alike).
+          std::uniform_int_distribution<int> px(0, sz.width - opt.window.width), py(0, sz.height - opt.window.height);
+          int taken = 0;
+          for (int k = 0; k < 4000 && taken < per_scale; ++k) {
+            const int x = px(rng), y = py(rng);
+            ++draws;
+            if (!c.accepts(ii, {x, y})) continue;
+            const cv::Rect in_original(static_cast<int>(x * scale), static_cast<int>(y * scale),
+                                       static_cast<int>(opt.window.width * scale), static_cast<int>(opt.window.height * scale));
+            bool clear = true;  // no more than a fifth of the window on an object of the class
+            for (const auto& a : b.avoid) clear = clear && (in_original & a).area() * 5 < in_original.area();
+            if (!clear) continue;
+            Sample smp{IntegralImage(scaled(cv::Rect(x, y, opt.window.width, opt.window.height)).clone()), 0};
+            smp.norm = c.norm_factor(smp.ii, {0, 0});
+            if (smp.norm > 0) {
+              negs.push_back(std::move(smp));
+              ++taken;
+            }
+          }
+        }
+      }
     }
     StageReport rep;
     rep.stage = stage + 1;

@@ -25,7 +25,7 @@ struct CascadeTrainOptions {
   int negatives_per_stage = 0;  // 0: twice the positives
   int max_features = 6000;      // a random subset of the full set, per cascade
   std::uint64_t seed = 1;
-  long max_negative_draws = 3'000'000;  // background windows tried per stage before stopping
+  long max_negative_draws = 200'000'000;  // background windows tried per stage before stopping
 };
 
 struct StageReport {
