@@ -128,6 +128,12 @@ int main(int argc, char** argv) {
     o.seed = ts.seed;
     std::vector<vision::StageReport> report;
     const vision::Cascade c = vision::train_cascade(positives, backgrounds, o, &report, [](const vision::StageReport& s) {
+      if (s.stats.stumps == 0) {
+        std::fprintf(stderr, "stage %2d: not trained: only %d hard negatives left in the backgrounds "
+                             "(background acceptance %.2e); more background images would allow more stages\n",
+                     s.stage, s.negatives, s.background_acceptance);
+        return;
+      }
       std::fprintf(stderr, "stage %2d: %d positives, %d negatives, %2d stumps, hit %.4f, false alarm %.3f, "
                            "background acceptance %.2e, %.1f s\n",
                    s.stage, s.positives, s.negatives, s.stats.stumps, s.stats.hit_rate, s.stats.false_alarm,

@@ -10,6 +10,7 @@
 #include "render/renderer.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 #include "vision/haar/detector.hpp"
+#include "vision/haar/svm_stage.hpp"
 #include "world/world_generator.hpp"
 
 namespace percept {
@@ -31,11 +32,11 @@ const ObjectTruth* visible_ball(const RenderedFrame& f, int min_px) {
   return nullptr;
 }
 
-TEST(HaarTrainDetect, ATinyCascadeTrainedOnSimulatedBallsFindsTheBall) {
+TEST(HaarTrainDetect, ATinyCascadeTrainedOnSimulatedBallsFindsTheBallAndTheSvmStageRemovesFalseAlarms) {
   const Renderer r({}, {}, FieldSpec{});
   RenderOptions opt;
   const cv::Size win(20, 20);
-  std::vector<cv::Mat> positives;
+  std::vector<cv::Mat> positives, colour_positives, colour_backgrounds;
   std::vector<Background> backgrounds;
   for (std::uint64_t seed = 1; positives.size() < 240 && seed < 2000; ++seed) {
     World w = random_world(seed);
@@ -47,6 +48,7 @@ TEST(HaarTrainDetect, ATinyCascadeTrainedOnSimulatedBallsFindsTheBall) {
       if ((sq & cv::Rect(0, 0, f.image.cols, f.image.rows)) != sq) continue;
       cv::Mat crop;
       cv::resize(grey(f.image)(sq), crop, win, 0, 0, cv::INTER_AREA);
+      colour_positives.push_back(f.image(sq).clone());
       positives.push_back(crop);
       cv::Mat flipped;
       cv::flip(crop, flipped, 1);
@@ -54,7 +56,9 @@ TEST(HaarTrainDetect, ATinyCascadeTrainedOnSimulatedBallsFindsTheBall) {
     }
     if (seed % 4 == 0 && backgrounds.size() < 40) {  // the same kind of scene without the ball
       w.ball.pos_cm = {w.self.pose.x_cm, w.self.pose.y_cm};  // under our robot: out of sight
-      backgrounds.push_back({grey(r.render(w, opt, seed + 7).image), {}});
+      const cv::Mat bg = r.render(w, opt, seed + 7).image;
+      backgrounds.push_back({grey(bg), {}});
+      colour_backgrounds.push_back(bg);
     }
   }
   ASSERT_GE(positives.size(), 200u);
@@ -73,8 +77,22 @@ TEST(HaarTrainDetect, ATinyCascadeTrainedOnSimulatedBallsFindsTheBall) {
   });
   ASSERT_GE(c.stages.size(), 3u);
 
-  int tested = 0, found = 0;
-  long false_positives = 0;
+  // The last stage: an SVM on the windows the cascade accepts in the
+  // backgrounds (its false alarms) against the balls.
+  std::vector<cv::Mat> svm_negatives;
+  for (const auto& bg : colour_backgrounds) {
+    ScanOptions raw;
+    raw.min_size = {14, 14};
+    raw.min_neighbors = 0;
+    for (const auto& h : scan(c, grey(bg), raw)) {
+      if (svm_negatives.size() < 1500 && (svm_negatives.size() % 3 == 0 || h.width > 30)) svm_negatives.push_back(bg(h).clone());
+    }
+  }
+  SvmStage svm;
+  svm.train(colour_positives, svm_negatives);
+
+  int tested = 0, found = 0, found_svm = 0;
+  long false_positives = 0, false_positives_svm = 0;
   for (std::uint64_t seed = 50'000; tested < 25 && seed < 52'000; ++seed) {
     const World w = random_world(seed);
     const RenderedFrame f = r.render(w, opt, seed);
@@ -85,21 +103,30 @@ TEST(HaarTrainDetect, ATinyCascadeTrainedOnSimulatedBallsFindsTheBall) {
     so.min_size = {14, 14};
     so.min_neighbors = 2;
     const auto hits = scan(c, grey(f.image), so);
-    bool hit = false;
+    bool hit = false, hit_svm = false;
     for (const auto& h : hits) {
       const double iou = static_cast<double>((h & b->box).area()) / static_cast<double>((h | b->box).area());
+      const bool kept = svm.accepts(f.image(h & cv::Rect(0, 0, f.image.cols, f.image.rows)));
       if (iou >= 0.4) {
         hit = true;
+        hit_svm = hit_svm || kept;
       } else {
         ++false_positives;
+        false_positives_svm += kept;
       }
     }
     found += hit;
+    found_svm += hit_svm;
   }
-  std::printf("found the ball in %d of %d new images; %.2f false positives per image (cascade alone, %zu stages)\n",
-              found, tested, static_cast<double>(false_positives) / tested, c.stages.size());
+  const double fp = static_cast<double>(false_positives) / tested, fp_svm = static_cast<double>(false_positives_svm) / tested;
+  std::printf("cascade alone (%zu stages): the ball in %d of %d new images, %.2f false positives per image\n",
+              c.stages.size(), found, tested, fp);
+  std::printf("cascade + SVM: the ball in %d of %d, %.2f false positives per image (%zu SVM negatives)\n", found_svm,
+              tested, fp_svm, svm_negatives.size());
   ASSERT_GE(tested, 20);
   EXPECT_GE(found, static_cast<int>(0.8 * tested));
+  EXPECT_GE(found_svm, static_cast<int>(0.8 * tested)) << "the SVM keeps the balls";
+  EXPECT_LE(fp_svm * 5, fp) << "and removes most false alarms";
 }
 
 }  // namespace

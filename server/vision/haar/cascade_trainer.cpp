@@ -123,7 +123,8 @@ Cascade train_cascade(const std::vector<cv::Mat>& positives, const std::vector<B
     rep.negatives = static_cast<int>(negs.size());
     rep.background_acceptance = static_cast<double>(negs.size()) / static_cast<double>(std::max<long>(1, draws));
     if (static_cast<int>(negs.size()) < std::max(10, want_neg / 10) || p_stage.empty()) {
-      // The cascade already rejects (nearly) every background window.
+      // The cascade already rejects (nearly) every background window: this
+      // stage is not trained (its report has no stumps).
       if (progress) progress(rep);
       if (report) report->push_back(rep);
       break;

@@ -34,7 +34,8 @@ std::vector<cv::Rect> scan(const Cascade& c, const cv::Mat& gray, const ScanOpti
           }
         }
         if (passed == static_cast<int>(c.stages.size())) {
-          hits.emplace_back(static_cast<int>(std::lround(x * s)), static_cast<int>(std::lround(y * s)), win.width, win.height);
+          hits.push_back(cv::Rect(static_cast<int>(std::lround(x * s)), static_cast<int>(std::lround(y * s)), win.width,
+                                  win.height) & cv::Rect(0, 0, gray.cols, gray.rows));  // rounding may pass the border
         }
       }
     }

@@ -1,0 +1,94 @@
+#include "vision/haar/svm_stage.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
+
+namespace percept::vision {
+
+cv::Mat window_features(const cv::Mat& bgr) {
+  static const cv::HOGDescriptor hog(cv::Size(24, 24), cv::Size(12, 12), cv::Size(6, 6), cv::Size(6, 6), 9);
+  cv::Mat w, grey, ycc;
+  cv::resize(bgr, w, {24, 24}, 0, 0, cv::INTER_AREA);
+  cv::cvtColor(w, grey, cv::COLOR_BGR2GRAY);
+  std::vector<float> h;
+  hog.compute(grey, h);
+  cv::cvtColor(w, ycc, cv::COLOR_BGR2YCrCb);
+  float hist[16] = {};
+  for (int r = 0; r < ycc.rows; ++r) {
+    for (int c = 0; c < ycc.cols; ++c) {
+      const auto& p = ycc.at<cv::Vec3b>(r, c);
+      hist[(p[1] >> 6) * 4 + (p[2] >> 6)] += 1.0f / (24 * 24);
+    }
+  }
+  cv::Mat out(1, static_cast<int>(h.size()) + 16, CV_32F);
+  std::copy(h.begin(), h.end(), out.ptr<float>());
+  std::copy(hist, hist + 16, out.ptr<float>() + h.size());
+  return out;
+}
+
+void SvmStage::train(const std::vector<cv::Mat>& pos, const std::vector<cv::Mat>& neg) {
+  if (pos.empty() || neg.empty()) throw std::invalid_argument("SvmStage::train needs positive and negative windows");
+  cv::Mat x, y;
+  for (const auto& p : pos) {
+    x.push_back(window_features(p));
+    y.push_back(1);
+  }
+  for (const auto& n : neg) {
+    x.push_back(window_features(n));
+    y.push_back(-1);
+  }
+  svm_ = cv::ml::SVM::create();
+  svm_->setType(cv::ml::SVM::C_SVC);
+  svm_->setKernel(cv::ml::SVM::RBF);
+  svm_->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-5));
+  const auto data = cv::ml::TrainData::create(x, cv::ml::ROW_SAMPLE, y);
+  svm_->trainAuto(data, 5);
+  // Which way is "object"? Check on a positive.
+  cv::Mat out;
+  svm_->predict(x.row(0), out, cv::ml::StatModel::RAW_OUTPUT);
+  const float label = svm_->predict(x.row(0));
+  sign_ = (label > 0) == (out.at<float>(0) > 0) ? 1.0 : -1.0;
+}
+
+double SvmStage::decision(const cv::Mat& bgr) const {
+  if (!trained()) throw std::logic_error("SvmStage used before training or loading");
+  cv::Mat out;
+  svm_->predict(window_features(bgr), out, cv::ml::StatModel::RAW_OUTPUT);
+  return sign_ * out.at<float>(0);
+}
+
+double SvmStage::confidence(double d) { return 1.0 / (1.0 + std::exp(-2.0 * d)); }
+
+void SvmStage::save(const std::string& path) const {
+  if (!trained()) throw std::logic_error("SvmStage::save before training");
+  cv::FileStorage fs(path, cv::FileStorage::WRITE);
+  if (!fs.isOpened()) throw std::runtime_error(path + ": cannot write the SVM stage");
+  svm_->write(fs);
+  fs << "percept_decision_sign" << sign_;
+}
+
+void SvmStage::load(const std::string& path) {
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::READ);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(path + ": not a readable SVM stage (" + e.msg + ")");
+  }
+  if (!fs.isOpened()) throw std::runtime_error(path + ": cannot open the SVM stage");
+  auto svm = cv::ml::SVM::create();
+  try {
+    svm->read(fs.root());
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(path + ": not an SVM (" + e.msg + ")");
+  }
+  if (!svm->isTrained() || svm->getVarCount() != window_features(cv::Mat(24, 24, CV_8UC3, cv::Scalar::all(0))).cols) {
+    throw std::runtime_error(path + ": not an SVM stage for these window features");
+  }
+  svm_ = svm;
+  sign_ = fs["percept_decision_sign"].empty() ? 1.0 : static_cast<double>(fs["percept_decision_sign"]);
+}
+
+}  // namespace percept::vision

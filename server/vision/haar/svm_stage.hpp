@@ -1,0 +1,43 @@
+#pragma once
+// The cascade's last stage (seed 000, Fig. 7): an RBF-kernel SVM that looks
+// again at every window the boosted stages accept and rejects their false
+// alarms.
+//
+// Its features, from the colour window resized to 24x24:
+// - a HOG descriptor of the grey window (6 px cells, 12 px blocks, 9
+//   orientations: 324 values): the shape the Haar stages only sample;
+// - a 4x4 histogram of Cr and Cb (16 values): the colour the grey cascade
+//   cannot see (an orange ball against orange-ish things off the field, the
+//   team colour of a robot's marker).
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/ml.hpp>
+
+namespace percept::vision {
+
+cv::Mat window_features(const cv::Mat& bgr_window);  // 1 x 340, CV_32F
+
+class SvmStage {
+ public:
+  // Trains with cross-validated C and gamma (cv::ml::SVM::trainAuto).
+  void train(const std::vector<cv::Mat>& positive_windows, const std::vector<cv::Mat>& negative_windows);
+  // Signed distance to the boundary, positive for the object.
+  double decision(const cv::Mat& bgr_window) const;
+  bool accepts(const cv::Mat& bgr_window) const { return decision(bgr_window) > 0; }
+  // Confidence 0..1 from the decision value (a logistic of it).
+  static double confidence(double decision);
+
+  void save(const std::string& path) const;
+  // Throws std::runtime_error naming the file when it is missing or not an SVM.
+  void load(const std::string& path);
+  bool trained() const { return svm_ && svm_->isTrained(); }
+
+ private:
+  cv::Ptr<cv::ml::SVM> svm_;
+  double sign_ = 1;  // OpenCV's decision sign depends on the label order
+};
+
+}  // namespace percept::vision
