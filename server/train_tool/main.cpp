@@ -1,15 +1,18 @@
 // percept-train: trains detector models from any PASCAL VOC dataset (the
 // simulator's, or real images of your own field).
-//   percept-train cascade --dataset DIR --class ball --out DIR [--set train.stages=15 ...]
-// Writes DIR/cascade.xml (OpenCV's format: cv::CascadeClassifier loads it)
-// and DIR/manifest.yaml (what data, which seed, which settings, per-stage
-// statistics, training time).
+//   percept-train detector --dataset DIR --class ball --out DIR [--set train.stages=15 ...]
+//   percept-train cascade  ...   (the boosted stages only)
+// Writes DIR/cascade.xml (OpenCV's format: cv::CascadeClassifier loads it),
+// DIR/svm.yml (the SVM last stage, trained on the cascade's false alarms in
+// the training images) and DIR/manifest.yaml (what data, which seed, which
+// settings, per-stage statistics, training time).
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <random>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -20,6 +23,8 @@
 #include "vision/dataset/voc.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 #include "vision/haar/cascade_xml.hpp"
+#include "vision/haar/detector.hpp"
+#include "vision/haar/svm_stage.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -55,12 +60,6 @@ struct TrainSettings {
   }
 };
 
-cv::Mat grey_image(const std::string& path) {
-  cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (m.empty()) throw std::runtime_error(path + ": cannot read the image");
-  return m;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -71,7 +70,7 @@ int main(int argc, char** argv) {
   std::string command, dataset, cls, out;
   po::options_description desc("Options");
   cli::add_standard_options(desc, standard);
-  desc.add_options()("command", po::value(&command), "cascade")
+  desc.add_options()("command", po::value(&command), "detector | cascade")
       ("dataset", po::value(&dataset)->value_name("DIR"), "PASCAL VOC dataset")
       ("class", po::value(&cls)->value_name("NAME"), "the VOC class to detect (e.g. ball)")
       ("out,o", po::value(&out)->value_name("DIR"), "model folder to write");
@@ -80,21 +79,28 @@ int main(int argc, char** argv) {
   po::variables_map vm;
   if (auto code = cli::parse(argc, argv, "percept-train",
                              "Trains detector models from a PASCAL VOC dataset.\n"
-                             "Usage: percept-train cascade --dataset DIR --class NAME --out DIR",
+                             "Usage: percept-train detector|cascade --dataset DIR --class NAME --out DIR",
                              desc, standard, registry, vm, &pos)) {
     return *code;
   }
   try {
-    if (command != "cascade") throw std::invalid_argument("unknown command '" + command + "' (cascade)");
+    if (command != "cascade" && command != "detector") {
+      throw std::invalid_argument("unknown command '" + command + "' (detector | cascade)");
+    }
     if (dataset.empty() || cls.empty() || out.empty()) throw std::invalid_argument("--dataset, --class and --out are required");
     const auto t0 = std::chrono::steady_clock::now();
     const auto images = vision::read_voc(dataset);
     const cv::Size win(static_cast<int>(ts.window_px), static_cast<int>(ts.window_px));
-    std::vector<cv::Mat> positives;
+    std::vector<cv::Mat> positives, colour_positives;
     std::vector<vision::Background> backgrounds;
+    std::vector<std::string> image_paths;
     int used_images = 0;
     for (const auto& img : images) {
-      const cv::Mat grey = grey_image(img.image_path);
+      const cv::Mat colour = cv::imread(img.image_path, cv::IMREAD_COLOR);
+      if (colour.empty()) throw std::runtime_error(img.image_path + ": cannot read the image");
+      cv::Mat grey;
+      cv::cvtColor(colour, grey, cv::COLOR_BGR2GRAY);
+      image_paths.push_back(img.image_path);
       vision::Background bg{grey, {}};
       for (const auto& o : img.objects) {
         if (o.name != cls) continue;
@@ -108,6 +114,10 @@ int main(int argc, char** argv) {
         cv::flip(crop, flipped, 1);
         positives.push_back(crop);
         positives.push_back(flipped);
+        colour_positives.push_back(colour(sq).clone());
+        cv::Mat cf;
+        cv::flip(colour(sq), cf, 1);
+        colour_positives.push_back(cf);
       }
       backgrounds.push_back(std::move(bg));
       if (++used_images % 50 == 0 || used_images == static_cast<int>(images.size())) {
@@ -141,11 +151,40 @@ int main(int argc, char** argv) {
     });
     fs::create_directories(out);
     vision::write_cascade_xml(c, (fs::path(out) / "cascade.xml").string());
+    std::size_t svm_negatives = 0;
+    if (command == "detector") {
+      // The SVM stage: the cascade's false alarms in the training images
+      // (windows clear of every object of the class) against the objects.
+      std::vector<cv::Mat> negatives;
+      std::mt19937 rng(ts.seed);
+      vision::ScanOptions raw;
+      raw.min_size = {static_cast<int>(ts.min_box_px), static_cast<int>(ts.min_box_px)};
+      raw.min_neighbors = 0;
+      for (std::size_t i = 0; i < backgrounds.size(); ++i) {
+        const cv::Mat colour = cv::imread(image_paths[i], cv::IMREAD_COLOR);
+        for (const auto& w : vision::scan(c, backgrounds[i].grey, raw)) {
+          bool clear = true;
+          for (const auto& a : backgrounds[i].avoid) clear = clear && (w & a).area() * 5 < w.area();
+          if (clear) negatives.push_back(colour(w).clone());
+        }
+      }
+      std::shuffle(negatives.begin(), negatives.end(), rng);
+      if (negatives.size() > 4000) negatives.resize(4000);
+      if (negatives.empty()) throw std::runtime_error("the cascade has no false alarms in the training images to train an SVM on");
+      std::fprintf(stderr, "svm: %zu positives, %zu negatives (the cascade's false alarms)\n", colour_positives.size(),
+                   negatives.size());
+      vision::SvmStage svm;
+      svm.train(colour_positives, negatives);
+      svm.save((fs::path(out) / "svm.yml").string());
+      svm_negatives = negatives.size();
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::ofstream m(fs::path(out) / "manifest.yaml");
     m << "# percept-train " << kVersion << "\nmodel: cascade\nclass: " << cls << "\ndataset: " << dataset
       << "\nimages: " << images.size() << "\npositives: " << positives.size() << "\ntraining_seconds: " << seconds
-      << "\nstages_trained: " << c.stages.size() << "\nfeatures_used: " << c.features.size() << "\nsettings:\n";
+      << "\nstages_trained: " << c.stages.size() << "\nfeatures_used: " << c.features.size()
+      << "\nsvm_stage: " << (command == "detector" ? "svm.yml" : "none") << "\nsvm_negatives: " << svm_negatives
+      << "\nsettings:\n";
     std::istringstream yaml(registry.to_yaml());
     for (std::string line; std::getline(yaml, line);) {
       if (line.find('#') == std::string::npos) m << "  " << line << "\n";

@@ -1,2 +1,3 @@
 add_subdirectory(haar)
 add_subdirectory(dataset)
+add_subdirectory(detector)
