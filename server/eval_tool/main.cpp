@@ -19,7 +19,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <regex>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -42,12 +41,18 @@ struct Tally {
 std::map<std::string, std::string> lux_by_image(const std::string& dataset) {
   std::map<std::string, std::string> out;
   std::ifstream in(fs::path(dataset) / "manifest.jsonl");
-  const std::regex image("\"image\": \"([^\"]+)\""), lux("\"lux\": ([0-9.]+)");
+  // The two fields percept-sim writes first on each line: "image": "...", "lux": N
+  const auto field = [](const std::string& line, const std::string& key, bool quoted) -> std::string {
+    const std::string tag = "\"" + key + "\": " + (quoted ? "\"" : "");
+    const auto at = line.find(tag);
+    if (at == std::string::npos) return {};
+    const auto start = at + tag.size();
+    const auto end = line.find_first_of(quoted ? "\"" : ",}", start);
+    return end == std::string::npos ? std::string() : line.substr(start, end - start);
+  };
   for (std::string line; std::getline(in, line);) {
-    std::smatch a, b;
-    if (std::regex_search(line, a, image) && std::regex_search(line, b, lux)) {
-      out[fs::path(a[1].str()).filename().string()] = b[1].str();
-    }
+    const std::string image = field(line, "image", true), lux = field(line, "lux", false);
+    if (!image.empty() && !lux.empty()) out[fs::path(image).filename().string()] = lux;
   }
   return out;
 }

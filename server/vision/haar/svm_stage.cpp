@@ -46,11 +46,15 @@ void SvmStage::train(const std::vector<cv::Mat>& pos, const std::vector<cv::Mat>
   svm_->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-5));
   const auto data = cv::ml::TrainData::create(x, cv::ml::ROW_SAMPLE, y);
   svm_->trainAuto(data, 5);
-  // Which way is "object"? Check on a positive.
+  // Which way is "object"? OpenCV's raw output sign depends on the label
+  // order: make the positives' mean decision positive.
   cv::Mat out;
-  svm_->predict(x.row(0), out, cv::ml::StatModel::RAW_OUTPUT);
-  const float label = svm_->predict(x.row(0));
-  sign_ = (label > 0) == (out.at<float>(0) > 0) ? 1.0 : -1.0;
+  svm_->predict(x, out, cv::ml::StatModel::RAW_OUTPUT);
+  double pos_mean = 0, neg_mean = 0;
+  for (int i = 0; i < out.rows; ++i) (y.at<int>(i) > 0 ? pos_mean : neg_mean) += out.at<float>(i);
+  pos_mean /= static_cast<double>(pos.size());
+  neg_mean /= static_cast<double>(neg.size());
+  sign_ = pos_mean > neg_mean ? 1.0 : -1.0;
 }
 
 double SvmStage::decision(const cv::Mat& bgr) const {

@@ -1,0 +1,75 @@
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vision/detector/detector.hpp"
+#include "vision/haar/svm_stage.hpp"
+
+namespace percept::vision {
+namespace {
+
+// Orange discs on green (objects) against green with white stripes (not).
+cv::Mat window(bool object, cv::RNG& rng) {
+  cv::Mat w(24, 24, CV_8UC3, cv::Scalar(40, 140 + rng.uniform(-20, 20), 40));
+  if (object) {
+    cv::circle(w, {12 + rng.uniform(-2, 3), 12 + rng.uniform(-2, 3)}, 8 + rng.uniform(-1, 2), cv::Scalar(20, 90, 230), cv::FILLED);
+  } else {
+    cv::line(w, {0, rng.uniform(0, 24)}, {23, rng.uniform(0, 24)}, cv::Scalar(220, 220, 220), rng.uniform(1, 4));
+  }
+  cv::Mat noise(w.size(), CV_8UC3);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 12);
+  return w + noise;
+}
+
+TEST(SvmStage, SeparatesObjectsFromClutterAndSurvivesSaveAndLoad) {
+  cv::RNG rng(3);
+  std::vector<cv::Mat> pos, neg;
+  for (int i = 0; i < 60; ++i) {
+    pos.push_back(window(true, rng));
+    neg.push_back(window(false, rng));
+  }
+  SvmStage svm;
+  svm.train(pos, neg);
+  int right = 0;
+  for (int i = 0; i < 40; ++i) {
+    right += svm.accepts(window(true, rng));
+    right += !svm.accepts(window(false, rng));
+  }
+  EXPECT_GE(right, 78);
+  const cv::Mat probe = window(true, rng);
+  EXPECT_GT(SvmStage::confidence(svm.decision(probe)), 0.5);
+  const std::string path = (std::filesystem::temp_directory_path() / ("percept-svm-" + std::to_string(::getpid()) + ".yml")).string();
+  svm.save(path);
+  SvmStage back;
+  back.load(path);
+  EXPECT_FLOAT_EQ(static_cast<float>(back.decision(probe)), static_cast<float>(svm.decision(probe)));
+  std::ofstream(path) << "%YAML:1.0\nnot_an_svm: 3\n";
+  try {
+    back.load(path);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
+  }
+  std::filesystem::remove(path);
+  EXPECT_THROW(back.load(path), std::runtime_error);
+}
+
+TEST(Detector, AMissingModelFileIsNamed) {
+  const std::string dir = (std::filesystem::temp_directory_path() / ("percept-models-" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(dir + "/ball");
+  try {
+    Detector::load(dir, {"ball"});
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("ball/cascade.xml"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace percept::vision
