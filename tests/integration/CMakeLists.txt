@@ -10,7 +10,7 @@ add_test(NAME GuileReadsOurFrameText
 # percept-sim: reproducible datasets, VOC and manifest in agreement.
 add_test(NAME PerceptSimWritesReproducibleDatasets
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/percept_sim_test.sh" "$<TARGET_FILE:percept-sim>")
-set_tests_properties(PerceptSimWritesReproducibleDatasets PROPERTIES TIMEOUT 120)
+set_tests_properties(PerceptSimWritesReproducibleDatasets PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 
 # perceptd as a process: its --help, --version, --print-config and a short run.
 add_test(NAME PerceptdRunsAndStops
@@ -23,7 +23,7 @@ include(GoogleTest)
 add_executable(link_mock_test link_mock_test.cpp)
 target_link_libraries(link_mock_test PRIVATE percept_link percept_mock_device percept_ir_model
                       GTest::gtest_main percept_warnings)
-gtest_discover_tests(link_mock_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
+gtest_discover_tests(link_mock_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
 
 # The host link against the real firmware in simavr.
 if(TARGET percept-avrsim)
@@ -46,4 +46,5 @@ endif()
 # Train a tiny cascade on simulated balls and find the ball in new images.
 add_executable(haar_train_detect_test haar_train_detect_test.cpp)
 target_link_libraries(haar_train_detect_test PRIVATE percept_haar percept_render GTest::gtest_main percept_warnings)
-gtest_discover_tests(haar_train_detect_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600)
+# Both cores for seconds: alone, so timing tests beside it are not starved.
+gtest_discover_tests(haar_train_detect_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -55,15 +56,23 @@ TEST(LinkWithMockDevice, DeliversSamplesInCentimetresOnTheHostClock) {
   dev.stream(adc, 50);
   ASSERT_TRUE(wait_until([&] { return link.stats().clock_synced && got.size() > 60; }, 5s));
   const auto samples = got.all();
+  std::vector<double> lag;
   for (std::size_t k = samples.size() - 20; k < samples.size(); ++k) {
     const auto& s = samples[k];
     for (int i = 0; i < 5; ++i) {
       EXPECT_TRUE(s.ir[i].valid);
       EXPECT_NEAR(s.ir[i].range_cm, cm[i], 0.0049 * cm[i] * cm[i] / 21.0 + 0.01) << "sensor " << i + 1;
     }
-    // The mock stamps a report when it writes it; it arrives within a few ms.
-    EXPECT_NEAR(static_cast<double>(s.t_received_us - s.t_host_us), 0.0, 3000.0);
+    lag.push_back(static_cast<double>(s.t_received_us - s.t_host_us));
   }
+  // The mock stamps a report when it writes it, so the mapped time is the
+  // write time: the typical lag is the pty's delivery (well under 2 ms; a
+  // loaded machine can delay single reports, hence the median). A wrong
+  // offset or drift would be off by the mock's 123 s offset or by ms per s.
+  std::sort(lag.begin(), lag.end());
+  EXPECT_NEAR(lag[lag.size() / 2], 0.0, 2000.0);
+  EXPECT_GT(lag.front(), -2000.0);
+  EXPECT_LT(lag.back(), 50'000.0);
   const auto st = link.stats();
   EXPECT_EQ(st.bad_crc + st.bad_length + st.unknown_type + st.overflow + st.bad_cobs, 0u);
   EXPECT_EQ(st.seq_gaps, 0u);
