@@ -41,9 +41,9 @@ vision::Cascade train_ball_cascade(const sim::Renderer& r) {
     const auto f = r.render(w, opt, seed);
     for (const auto& t : f.objects) {
       if (t.kind != sim::Kind::kBall || t.visible_fraction < 0.95 || t.box.height < 12) continue;
-      const int side = static_cast<int>(std::max(t.box.width, t.box.height) * 1.15);
-      const cv::Rect sq(static_cast<int>(t.centroid.x) - side / 2, static_cast<int>(t.centroid.y) - side / 2, side, side);
-      if ((sq & cv::Rect(0, 0, f.image.cols, f.image.rows)) != sq) continue;
+      const auto crop_box = vision::object_crop(t.box, {static_cast<int>(t.centroid.x), static_cast<int>(t.centroid.y)}, 0.15, f.image.size());
+      if (!crop_box) continue;
+      const cv::Rect sq = *crop_box;
       cv::Mat crop;
       cv::resize(grey(f.image)(sq), crop, {20, 20}, 0, 0, cv::INTER_AREA);
       positives.push_back(crop);

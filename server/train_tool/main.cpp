@@ -106,9 +106,9 @@ int main(int argc, char** argv) {
         if (o.name != cls) continue;
         bg.avoid.push_back(o.box);
         if (o.difficult || o.truncated || o.box.height < static_cast<int>(ts.min_box_px)) continue;
-        const int side = static_cast<int>(std::max(o.box.width, o.box.height) * (1 + ts.margin));
-        const cv::Rect sq(o.box.x + o.box.width / 2 - side / 2, o.box.y + o.box.height / 2 - side / 2, side, side);
-        if ((sq & cv::Rect(0, 0, grey.cols, grey.rows)) != sq) continue;
+        const auto crop_box = vision::object_crop(o.box, {o.box.x + o.box.width / 2, o.box.y + o.box.height / 2}, ts.margin, grey.size());
+        if (!crop_box) continue;
+        const cv::Rect sq = *crop_box;
         cv::Mat crop, flipped;
         cv::resize(grey(sq), crop, win, 0, 0, cv::INTER_AREA);
         cv::flip(crop, flipped, 1);
@@ -163,9 +163,7 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < backgrounds.size(); ++i) {
         const cv::Mat colour = cv::imread(image_paths[i], cv::IMREAD_COLOR);
         for (const auto& w : vision::scan(c, backgrounds[i].grey, raw)) {
-          bool clear = true;
-          for (const auto& a : backgrounds[i].avoid) clear = clear && (w & a).area() * 5 < w.area();
-          if (clear) negatives.push_back(colour(w).clone());
+          if (vision::clear_of(w, backgrounds[i].avoid)) negatives.push_back(colour(w).clone());
         }
       }
       std::shuffle(negatives.begin(), negatives.end(), rng);

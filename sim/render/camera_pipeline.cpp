@@ -157,19 +157,10 @@ std::vector<ObjectTruth> ground_truth(const World& world, const Scene& scene, co
     Eigen::Vector3d lo(1e18, 1e18, 1e18), hi(-1e18, -1e18, -1e18);
     for (const auto& b : scene.bodies) {
       if (b.object != o) continue;
-      std::visit([&](const auto& s) {
-        using S = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<S, Sphere>) {
-          lo = lo.cwiseMin(s.centre - Eigen::Vector3d::Constant(s.radius));
-          hi = hi.cwiseMax(s.centre + Eigen::Vector3d::Constant(s.radius));
-        } else if constexpr (std::is_same_v<S, Cylinder>) {
-          lo = lo.cwiseMin(Eigen::Vector3d(s.axis_xy.x() - s.radius, s.axis_xy.y() - s.radius, s.base_z));
-          hi = hi.cwiseMax(Eigen::Vector3d(s.axis_xy.x() + s.radius, s.axis_xy.y() + s.radius, s.base_z + s.height));
-        } else {
-          lo = lo.cwiseMin(s.lo);
-          hi = hi.cwiseMax(s.hi);
-        }
-      }, b.shape);
+      Eigen::Vector3d blo, bhi;
+      body_bounds(b, blo, bhi);
+      lo = lo.cwiseMin(blo);
+      hi = hi.cwiseMax(bhi);
     }
     const Eigen::Vector3d centre = (lo + hi) / 2;
     const double half = (hi - lo).norm() / 2;

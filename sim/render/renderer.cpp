@@ -20,21 +20,6 @@ std::optional<Hit> intersect(const Body& b, const Ray& r) {
   return std::visit([&](const auto& s) { return s.intersect(r); }, b.shape);
 }
 
-// Bounds of a body, for its screen box.
-void bounds(const Body& b, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
-  if (const auto* s = std::get_if<Sphere>(&b.shape)) {
-    lo = s->centre.array() - s->radius;
-    hi = s->centre.array() + s->radius;
-  } else if (const auto* c = std::get_if<Cylinder>(&b.shape)) {
-    lo = {c->axis_xy.x() - c->radius, c->axis_xy.y() - c->radius, c->base_z};
-    hi = {c->axis_xy.x() + c->radius, c->axis_xy.y() + c->radius, c->base_z + c->height};
-  } else {
-    const auto& x = std::get<Box>(b.shape);
-    lo = x.lo;
-    hi = x.hi;
-  }
-}
-
 // The pixels a body can cover: its bounding box's corners through the lens,
 // or the whole image when a corner is behind the camera or too far off-axis
 // for the distortion polynomial to be monotonic.
@@ -43,7 +28,7 @@ cv::Rect screen_box(const Body& b, const camera::CameraModel& cam, const Eigen::
   const auto& k = cam.intrinsics();
   const cv::Rect all(0, 0, k.width_px, k.height_px);
   Eigen::Vector3d lo, hi;
-  bounds(b, lo, hi);
+  body_bounds(b, lo, hi);
   // Outside the view frustum (all corners beyond one of its side planes):
   // no pixels at all.
   std::array<int, 4> outside{};

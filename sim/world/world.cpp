@@ -44,6 +44,20 @@ void FieldSpec::register_all(settings::Registry& r, const std::string& p) {
   r.add(p + "robot_height_cm", &robot_height_cm, "robot height");
 }
 
+void body_bounds(const Body& b, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
+  if (const auto* s = std::get_if<Sphere>(&b.shape)) {
+    lo = s->centre.array() - s->radius;
+    hi = s->centre.array() + s->radius;
+  } else if (const auto* c = std::get_if<Cylinder>(&b.shape)) {
+    lo = {c->axis_xy.x() - c->radius, c->axis_xy.y() - c->radius, c->base_z};
+    hi = {c->axis_xy.x() + c->radius, c->axis_xy.y() + c->radius, c->base_z + c->height};
+  } else {
+    const auto& x = std::get<Box>(b.shape);
+    lo = x.lo;
+    hi = x.hi;
+  }
+}
+
 Rgb World::team_colour(Team t) { return t == Team::kYellow ? Rgb{0.85f, 0.75f, 0.08f} : Rgb{0.08f, 0.22f, 0.75f}; }
 
 Eigen::Vector3d world_to_robot(const Pose& r, const Eigen::Vector3d& p) {

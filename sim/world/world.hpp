@@ -109,6 +109,9 @@ struct Body {
   bool boundary = false;       // one of the four walls round the carpet
 };
 
+// The axis-aligned box that holds a body.
+void body_bounds(const Body& body, Eigen::Vector3d& lo, Eigen::Vector3d& hi);
+
 struct Scene {
   std::vector<WorldObject> objects;
   std::vector<Body> bodies;

@@ -43,9 +43,9 @@ TEST(HaarTrainDetect, ATinyCascadeTrainedOnSimulatedBallsFindsTheBallAndTheSvmSt
     const RenderedFrame f = r.render(w, opt, seed);
     if (const ObjectTruth* b = visible_ball(f, 12)) {
       // A square a little larger than the ball, resized to the window.
-      const int side = static_cast<int>(std::max(b->box.width, b->box.height) * 1.15);
-      const cv::Rect sq(static_cast<int>(b->centroid.x) - side / 2, static_cast<int>(b->centroid.y) - side / 2, side, side);
-      if ((sq & cv::Rect(0, 0, f.image.cols, f.image.rows)) != sq) continue;
+      const auto crop_box = object_crop(b->box, {static_cast<int>(b->centroid.x), static_cast<int>(b->centroid.y)}, 0.15, f.image.size());
+      if (!crop_box) continue;
+      const cv::Rect sq = *crop_box;
       cv::Mat crop;
       cv::resize(grey(f.image)(sq), crop, win, 0, 0, cv::INTER_AREA);
       colour_positives.push_back(f.image(sq).clone());

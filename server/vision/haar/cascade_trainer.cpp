@@ -19,6 +19,20 @@ struct Sample {
 
 }  // namespace
 
+std::optional<cv::Rect> object_crop(const cv::Rect& box, cv::Point centre, double margin, cv::Size image) {
+  const int side = static_cast<int>(std::max(box.width, box.height) * (1 + margin));
+  const cv::Rect sq(centre.x - side / 2, centre.y - side / 2, side, side);
+  if ((sq & cv::Rect({0, 0}, image)) != sq) return std::nullopt;
+  return sq;
+}
+
+bool clear_of(const cv::Rect& window, const std::vector<cv::Rect>& objects) {
+  for (const auto& a : objects) {
+    if ((window & a).area() * 5 >= window.area()) return false;
+  }
+  return true;
+}
+
 void compact_features(Cascade& c) {
   std::map<int, int> remap;
   std::vector<HaarFeature> kept;
@@ -57,18 +71,9 @@ Cascade train_cascade(const std::vector<cv::Mat>& positives, const std::vector<B
 
   for (int stage = 0; stage < opt.stages; ++stage) {
     const auto t0 = std::chrono::steady_clock::now();
-    const auto accepted = [&](const Sample& s) {
-      const float norm = s.norm;
-      for (const Stage& st : c.stages) {
-        double sum = 0;
-        for (const Stump& k : st.stumps) sum += c.feature_value(k.feature, s.ii, {0, 0}, norm) < k.threshold ? k.left : k.right;
-        if (sum < st.threshold) return false;
-      }
-      return true;
-    };
     std::vector<const Sample*> p_stage;
     for (const auto& s : pos) {
-      if (accepted(s)) p_stage.push_back(&s);
+      if (c.accepts(s.ii, {0, 0})) p_stage.push_back(&s);
     }
     // Hard negatives: background windows the cascade still accepts, drawn
     // from the backgrounds' image pyramids (one resize and one integral image
@@ -104,9 +109,7 @@ Cascade train_cascade(const std::vector<cv::Mat>& positives, const std::vector<B
             if (!c.accepts(ii, {x, y})) continue;
             const cv::Rect in_original(static_cast<int>(x * scale), static_cast<int>(y * scale),
                                        static_cast<int>(opt.window.width * scale), static_cast<int>(opt.window.height * scale));
-            bool clear = true;  // no more than a fifth of the window on an object of the class
-            for (const auto& a : b.avoid) clear = clear && (in_original & a).area() * 5 < in_original.area();
-            if (!clear) continue;
+            if (!clear_of(in_original, b.avoid)) continue;
             Sample smp{IntegralImage(scaled(cv::Rect(x, y, opt.window.width, opt.window.height)).clone()), 0};
             smp.norm = c.norm_factor(smp.ii, {0, 0});
             if (smp.norm > 0) {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,15 @@ struct Background {
 Cascade train_cascade(const std::vector<cv::Mat>& positives, const std::vector<Background>& backgrounds,
                       const CascadeTrainOptions& options, std::vector<StageReport>* report = nullptr,
                       const std::function<void(const StageReport&)>& progress = {});
+
+// The square crop a positive is taken from: centred on `centre` (the box's
+// centre, or the object's centroid when known), `margin` (a fraction of the
+// box's longer side) larger than the box; nullopt if it leaves the image.
+std::optional<cv::Rect> object_crop(const cv::Rect& box, cv::Point centre, double margin, cv::Size image);
+
+// True if no more than a fifth of `window` lies on any of `objects` (a
+// negative must not be mostly an object of the class).
+bool clear_of(const cv::Rect& window, const std::vector<cv::Rect>& objects);
 
 // Keeps only the features some stump uses (renumbering the stumps).
 void compact_features(Cascade& cascade);
