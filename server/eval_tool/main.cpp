@@ -1,31 +1,29 @@
+// percept-eval colour: the colour baseline's kernel comparison (colour_eval.hpp).
 // percept-eval detection: how well a model folder finds the objects of a
-// labelled dataset, per class and per illumination level.
+// labelled dataset, per model and per illumination level: recall, the
+// paper's classification rate, precision, false positives per frame, and
+// the time each stage takes. The matching rule is in detection_eval.hpp.
 //
-// Matching rule: a detection matches a ground-truth object of its class if
-// their boxes overlap with IoU >= 0.5 (PASCAL VOC's rule); each object
-// matches at most one detection, best IoU first. Objects marked difficult
-// (less than half visible, or under 8 px tall, for percept-sim data) are not
-// counted either way: a detection of one is neither a hit nor a false alarm.
-//
-// Classification rate (the paper's Tables 4 and 6): the share of the
-// objects that must be found which are detected with the right class; with
-// one class per model this is the recall.
-//
-// Illumination comes from the dataset's manifest.jsonl (percept-sim writes
-// it); images without it are grouped as "unknown".
-#include <chrono>
+// Illumination and head pose come from the dataset's manifest.jsonl
+// (percept-sim writes it): with the head pose the detector searches only
+// where objects can stand (detect.ground_prior). Images without it are
+// grouped as "unknown" lux and searched whole.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
+#include <tuple>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "camera/head_geometry.hpp"
 #include "cli/standard_options.hpp"
-#include "vision/dataset/voc.hpp"
-#include "vision/detector/detector.hpp"
+#include "eval_tool/colour_eval.hpp"
+#include "eval_tool/detection_eval.hpp"
+#include "vision/dataset/sim_manifest.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -33,140 +31,150 @@ using namespace percept;
 
 namespace {
 
-struct Tally {
-  long images = 0, must = 0, hits = 0, false_alarms = 0;
-  double seconds = 0;
+struct Row {
+  std::string label;  // "cascade+svm" or "cascade"
+  std::string model, lux;
 };
-
-std::map<std::string, std::string> lux_by_image(const std::string& dataset) {
-  std::map<std::string, std::string> out;
-  std::ifstream in(fs::path(dataset) / "manifest.jsonl");
-  // The two fields percept-sim writes first on each line: "image": "...", "lux": N
-  const auto field = [](const std::string& line, const std::string& key, bool quoted) -> std::string {
-    const std::string tag = "\"" + key + "\": " + (quoted ? "\"" : "");
-    const auto at = line.find(tag);
-    if (at == std::string::npos) return {};
-    const auto start = at + tag.size();
-    const auto end = line.find_first_of(quoted ? "\"" : ",}", start);
-    return end == std::string::npos ? std::string() : line.substr(start, end - start);
-  };
-  for (std::string line; std::getline(in, line);) {
-    const std::string image = field(line, "image", true), lux = field(line, "lux", false);
-    if (!image.empty() && !lux.empty()) out[fs::path(image).filename().string()] = lux;
-  }
-  return out;
+bool operator<(const Row& a, const Row& b) {
+  return std::tie(a.label, a.model, a.lux) < std::tie(b.label, b.model, b.lux);
 }
 
-double iou(const cv::Rect& a, const cv::Rect& b) {
-  const double i = (a & b).area();
-  return i / (a.area() + b.area() - i);
+double ratio(long a, long b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
+
+void print(const std::map<Row, eval::Tally>& tally, std::ostream& js) {
+  std::printf("%-12s %-7s %6s %6s %6s %8s %9s %9s %8s %10s %8s\n", "stages", "model", "lux", "images", "must", "recall",
+              "classif.", "precision", "fp/frame", "cascade ms", "svm ms");
+  bool first = true;
+  for (const auto& [key, t] : tally) {
+    const double recall = ratio(t.found, t.must), cls = ratio(t.classified, t.must);
+    const double precision = t.found + t.false_alarms ? ratio(t.found, t.found + t.false_alarms) : 1.0;
+    const double fpf = ratio(t.false_alarms, t.images);
+    const double n = static_cast<double>(std::max<long>(1, t.images));
+    std::printf("%-12s %-7s %6s %6ld %6ld %7.2f%% %8.2f%% %8.2f%% %8.3f %10.2f %8.2f\n", key.label.c_str(),
+                key.model.c_str(), key.lux.c_str(), t.images, t.must, 100 * recall, 100 * cls, 100 * precision, fpf,
+                t.cascade_ms / n, t.svm_ms / n);
+    js << (first ? "" : ",\n  ") << "{\"stages\": \"" << key.label << "\", \"model\": \"" << key.model << "\", \"lux\": \""
+       << key.lux << "\", \"images\": " << t.images << ", \"must_find\": " << t.must << ", \"recall\": " << recall
+       << ", \"classification_rate\": " << cls << ", \"precision\": " << precision
+       << ", \"false_positives_per_frame\": " << fpf << ", \"cascade_ms_per_frame\": " << t.cascade_ms / n
+       << ", \"svm_ms_per_frame\": " << t.svm_ms / n << ", \"windows_per_frame\": " << static_cast<double>(t.windows) / n
+       << ", \"recall_by_height_px\": {";
+    bool f2 = true;
+    for (const auto& [edge, mf] : t.by_height) {
+      js << (f2 ? "" : ", ") << "\"" << edge << "\": [" << mf.second << ", " << mf.first << "]";
+      f2 = false;
+    }
+    js << "}}";
+    first = false;
+  }
+}
+
+void print_details(const std::map<Row, eval::Tally>& tally) {
+  for (const auto& [key, t] : tally) {
+    if (key.lux != "all") continue;
+    std::printf("%s %s: found/must by box height:", key.label.c_str(), key.model.c_str());
+    for (const auto& [edge, mf] : t.by_height) std::printf("  >=%d px %ld/%ld", edge, mf.second, mf.first);
+    const double n = static_cast<double>(std::max<long>(1, t.images));
+    std::printf("\n  per frame: %.0f windows, rejected by stage:", static_cast<double>(t.windows) / n);
+    for (long r : t.rejected_at) std::printf(" %.0f", static_cast<double>(r) / n);
+    std::printf("; %.1f accepted by the cascade, %.1f of them rejected by the SVM\n",
+                static_cast<double>(t.cascade_accepted) / n, static_cast<double>(t.svm_rejected) / n);
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   settings::Registry registry;
-  std::uint32_t min_size_px = 14;
+  std::uint32_t min_size_px = 10;
   double scale_factor = 1.15;
   std::uint32_t min_neighbors = 1;
-  registry.add("scan.min_size_px", &min_size_px, "smallest window searched");
+  vision::DetectOptions detect;
+  camera::Intrinsics intrinsics;
+  camera::HeadGeometry head;
+  registry.add("scan.min_size_px", &min_size_px, "smallest window searched (below the cascade's window: upsampled)");
   registry.add("scan.scale_factor", &scale_factor, "pyramid step");
   registry.add("scan.min_neighbors", &min_neighbors, "accepted windows a detection needs");
+  registry.add("detect.ground_prior", &detect.ground_prior, "search each window size only where the floor allows it");
+  registry.add("detect.prior_tolerance", &detect.prior_tolerance, "box heights allowed off the ground prior (fraction)");
+  intrinsics.register_all(registry, "camera.");
+  head.register_all(registry, "head.");
   cli::StandardOptions standard;
-  std::string command, dataset, models, classes, json;
+  std::string command, dataset, models, classes, json, train, kernels = "linear,rbf,sigmoid,poly3";
+  bool compare = false;
+  std::uint32_t colour_images = 200;
+  registry.add("colour.train_images", &colour_images, "colour: training images sampled for pixels");
   po::options_description desc("Options");
   cli::add_standard_options(desc, standard);
-  desc.add_options()("command", po::value(&command), "detection")
+  desc.add_options()("command", po::value(&command), "detection | colour")
       ("dataset", po::value(&dataset)->value_name("DIR"), "PASCAL VOC dataset (held out from training)")
-      ("models", po::value(&models)->value_name("DIR"), "model folder (one sub-folder per class)")
-      ("classes", po::value(&classes)->default_value("ball"), "comma-separated classes to evaluate")
+      ("models", po::value(&models)->value_name("DIR"), "model folder (one sub-folder per model)")
+      ("classes", po::value(&classes)->default_value("ball,robot"), "comma-separated models to evaluate")
+      ("compare-svm", po::bool_switch(&compare), "also score the cascade alone, without its SVM stage, on the same frames")
+      ("train", po::value(&train)->value_name("DIR"), "colour: the dataset to train the baseline on")
+      ("kernels", po::value(&kernels)->default_value(kernels), "colour: SVM kernels to compare (linear, rbf, sigmoid, poly3)")
       ("json", po::value(&json)->value_name("FILE"), "also write the figures as JSON");
   po::positional_options_description pos;
   pos.add("command", 1);
   po::variables_map vm;
   if (auto code = cli::parse(argc, argv, "percept-eval",
-                             "Evaluates detection models on a labelled dataset: recall, precision, false\n"
-                             "positives per frame and the paper's classification rate, per class and lux.\n"
-                             "Usage: percept-eval detection --dataset DIR --models DIR [--classes ball,...]",
+                             "Evaluates detection models on a labelled dataset: recall, classification rate,\n"
+                             "precision, false positives per frame and stage timing, per model and lux.\n"
+                             "Usage: percept-eval detection --dataset DIR --models DIR [--classes ball,robot]\n"
+                             "       percept-eval colour --train DIR --dataset DIR [--kernels linear,rbf,...]",
                              desc, standard, registry, vm, &pos)) {
     return *code;
   }
   try {
-    if (command != "detection") throw std::invalid_argument("unknown command '" + command + "' (detection)");
+    if (command == "colour") {
+      if (train.empty() || dataset.empty()) throw std::invalid_argument("colour needs --train and --dataset");
+      std::vector<std::string> ks;
+      std::stringstream kss(kernels);
+      for (std::string k; std::getline(kss, k, ',');) ks.push_back(k);
+      return eval::run_colour(train, dataset, ks, static_cast<int>(colour_images), json);
+    }
+    if (command != "detection") throw std::invalid_argument("unknown command '" + command + "' (detection | colour)");
     if (dataset.empty() || models.empty()) throw std::invalid_argument("--dataset and --models are required");
-    std::vector<std::string> cls;
+    std::vector<std::string> names;
     std::stringstream cs(classes);
-    for (std::string c; std::getline(cs, c, ',');) cls.push_back(c);
-    const vision::Detector detector = vision::Detector::load(models, cls);
+    for (std::string c; std::getline(cs, c, ',');) names.push_back(c);
+    vision::Detector detector = vision::Detector::load(models, names);
+    detector.set_camera(camera::CameraModel(intrinsics));
     const auto images = vision::read_voc(dataset);
-    const auto lux = lux_by_image(dataset);
-    std::map<std::pair<std::string, std::string>, Tally> tally;  // (class, lux)
-    vision::ScanOptions so;
-    so.min_size = {static_cast<int>(min_size_px), static_cast<int>(min_size_px)};
-    so.scale_factor = scale_factor;
-    so.min_neighbors = static_cast<int>(min_neighbors);
+    const auto facts = vision::read_sim_manifest(dataset);
+    detect.scan.min_size = {static_cast<int>(min_size_px), static_cast<int>(min_size_px)};
+    detect.scan.scale_factor = scale_factor;
+    detect.scan.min_neighbors = static_cast<int>(min_neighbors);
+    std::map<Row, eval::Tally> tally;
+    std::vector<std::pair<std::string, bool>> variants{{"cascade+svm", true}};
+    if (compare) variants.emplace_back("cascade", false);
     long n = 0;
     for (const auto& img : images) {
       const cv::Mat bgr = cv::imread(img.image_path, cv::IMREAD_COLOR);
       if (bgr.empty()) throw std::runtime_error(img.image_path + ": cannot read the image");
-      const auto t0 = std::chrono::steady_clock::now();
-      const auto dets = detector.detect(bgr, so);
-      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const auto it = lux.find(fs::path(img.image_path).filename().string());
-      const std::string l = it == lux.end() ? "unknown" : it->second;
-      for (const auto& c : cls) {
-        Tally& t = tally[{c, l}];
-        ++t.images;
-        t.seconds += dt / static_cast<double>(cls.size());
-        std::vector<const vision::VocObject*> gt;
-        for (const auto& o : img.objects) {
-          if (o.name == c) gt.push_back(&o);
-        }
-        std::vector<bool> used(gt.size(), false);
-        for (const auto& o : gt) t.must += !o->difficult;
-        for (const auto& d : dets) {
-          if (d.cls != c) continue;
-          int best = -1;
-          double best_iou = 0.5;
-          for (std::size_t k = 0; k < gt.size(); ++k) {
-            if (used[k]) continue;
-            const double v = iou(d.box, gt[k]->box);
-            if (v >= best_iou) {
-              best_iou = v;
-              best = static_cast<int>(k);
-            }
-          }
-          if (best < 0) {
-            ++t.false_alarms;
-          } else {
-            used[static_cast<std::size_t>(best)] = true;
-            t.hits += !gt[static_cast<std::size_t>(best)]->difficult;
-          }
+      const auto it = facts.find(fs::path(img.image_path).filename().string());
+      const std::string lux = it == facts.end() ? "unknown" : it->second.lux;
+      std::optional<Eigen::Isometry3d> pose;
+      if (it != facts.end() && it->second.tilt_deg) pose = head.camera_in_robot(it->second.pan_deg.value_or(0), *it->second.tilt_deg);
+      for (const auto& [label, svm] : variants) {
+        vision::DetectOptions o = detect;
+        o.svm_stage = svm;
+        std::vector<vision::ModelStats> stats;
+        const auto dets = detector.detect(bgr, o, pose ? &*pose : nullptr, &stats);
+        for (std::size_t m = 0; m < detector.models().size(); ++m) {
+          const auto& info = detector.models()[m].info;
+          eval::score(info, img.objects, dets, stats[m], tally[{label, info.cls, lux}]);
+          eval::score(info, img.objects, dets, stats[m], tally[{label, info.cls, "all"}]);
         }
       }
       if (++n % 50 == 0 || n == static_cast<long>(images.size())) std::fprintf(stderr, "evaluated %ld/%zu images\n", n, images.size());
     }
-    std::printf("%-10s %6s %7s %6s %9s %9s %8s %14s %9s\n", "class", "lux", "images", "must", "recall", "precision",
-                "fp/frame", "classification", "ms/frame");
     std::ostringstream js;
-    js << "{\"dataset\": \"" << dataset << "\", \"models\": \"" << models << "\", \"results\": [";
-    bool first = true;
-    for (const auto& [key, t] : tally) {
-      const auto d = [](long v) { return static_cast<double>(v); };
-      const double recall = t.must ? d(t.hits) / d(t.must) : 0;
-      const double precision = t.hits + t.false_alarms ? d(t.hits) / d(t.hits + t.false_alarms) : 1;
-      const double fpf = d(t.false_alarms) / d(t.images);
-      const double ms = 1000 * t.seconds / d(t.images);
-      std::printf("%-10s %6s %7ld %6ld %8.2f%% %8.2f%% %8.3f %13.2f%% %9.2f\n", key.first.c_str(), key.second.c_str(),
-                  t.images, t.must, 100 * recall, 100 * precision, fpf, 100 * recall, ms);
-      js << (first ? "" : ", ") << "{\"class\": \"" << key.first << "\", \"lux\": \"" << key.second << "\", \"images\": "
-         << t.images << ", \"must_find\": " << t.must << ", \"recall\": " << recall << ", \"precision\": " << precision
-         << ", \"false_positives_per_frame\": " << fpf << ", \"classification_rate\": " << recall
-         << ", \"ms_per_frame\": " << ms << "}";
-      first = false;
-    }
-    js << "]}\n";
-    std::printf("(the paper, Tables 4 and 6: 88-94%% classification rate over 570-970 lux)\n");
+    js << "{\"dataset\": \"" << dataset << "\", \"models\": \"" << models << "\", \"results\": [\n  ";
+    print(tally, js);
+    js << "\n]}\n";
+    print_details(tally);
+    std::printf("(the paper, Tables 4 and 6: 88-94%% of objects classified correctly over 570-970 lux)\n");
     if (!json.empty()) std::ofstream(json) << js.str();
   } catch (const std::exception& e) {
     std::cerr << "percept-eval: " << e.what() << "\n";

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision/detector/detector.hpp"
+#include "vision/haar/cascade_xml.hpp"
 #include "vision/haar/svm_stage.hpp"
 
 namespace percept::vision {
@@ -59,16 +60,40 @@ TEST(SvmStage, SeparatesObjectsFromClutterAndSurvivesSaveAndLoad) {
   EXPECT_THROW(back.load(path), std::runtime_error);
 }
 
-TEST(Detector, AMissingModelFileIsNamed) {
-  const std::string dir = (std::filesystem::temp_directory_path() / ("percept-models-" + std::to_string(::getpid()))).string();
-  std::filesystem::create_directories(dir + "/ball");
+std::string load_error(const std::string& dir) {
   try {
     Detector::load(dir, {"ball"});
-    FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("ball/cascade.xml"), std::string::npos) << e.what();
+    return e.what();
   }
-  std::filesystem::remove_all(dir);
+  return "(loaded)";
+}
+
+// Each file of a model folder, missing or wrong in turn, is named in the error.
+TEST(Detector, AMissingOrWrongModelFileIsNamed) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("percept-models-" + std::to_string(::getpid()));
+  const fs::path ball = dir / "ball";
+  EXPECT_NE(load_error(dir.string()).find("ball: no such model folder"), std::string::npos);
+  fs::create_directories(ball);
+  EXPECT_NE(load_error(dir.string()).find("ball/manifest.yaml"), std::string::npos) << load_error(dir.string());
+  std::ofstream(ball / "manifest.yaml") << "[1, 2]\n";
+  EXPECT_NE(load_error(dir.string()).find("ball/manifest.yaml: not a model manifest"), std::string::npos);
+  std::ofstream(ball / "manifest.yaml") << "class: ball\nmargin: -3\n";
+  EXPECT_NE(load_error(dir.string()).find("out of range"), std::string::npos);
+  std::ofstream(ball / "manifest.yaml") << "class: ball\nmargin: 0.15\nobject_size_cm: 4.3\n";
+  EXPECT_NE(load_error(dir.string()).find("ball/cascade.xml"), std::string::npos) << load_error(dir.string());
+  Cascade c;
+  c.features = {HaarFeature{}};
+  c.features[0].count = 2;
+  c.features[0].rects[0] = {cv::Rect(0, 0, 20, 20), -1};
+  c.features[0].rects[1] = {cv::Rect(0, 0, 10, 20), 2};
+  c.stages = {Stage{{Stump{0, 0.f, -1.f, 1.f}}, 0.f}};
+  write_cascade_xml(c, (ball / "cascade.xml").string());
+  EXPECT_NE(load_error(dir.string()).find("ball/svm.yml"), std::string::npos) << load_error(dir.string());
+  std::ofstream(ball / "svm.yml") << "%YAML:1.0\n---\nnot: an svm\n";
+  EXPECT_NE(load_error(dir.string()).find("ball/svm.yml"), std::string::npos) << load_error(dir.string());
+  fs::remove_all(dir);
 }
 
 }  // namespace

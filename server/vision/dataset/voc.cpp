@@ -34,6 +34,7 @@ VocImage read_annotation(const fs::path& xml, const fs::path& root) {
     if (key != "object") continue;
     VocObject o;
     o.name = node.get<std::string>("name", "");
+    o.team = node.get<std::string>("team", "");
     try {
       // VOC boxes are 1-based and inclusive.
       const int x0 = node.get<int>("bndbox.xmin"), y0 = node.get<int>("bndbox.ymin");

@@ -13,6 +13,7 @@ namespace percept::vision {
 
 struct VocObject {
   std::string name;   // the class as written
+  std::string team;   // <team> (percept-sim: the robot's marker colour), or empty
   cv::Rect box;       // 0-based, exclusive right/bottom
   bool difficult = false;
   bool truncated = false;

@@ -1,80 +1,149 @@
 #include "vision/detector/detector.hpp"
 
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/objdetect.hpp>
+#include <yaml-cpp/yaml.h>
 
+#include "vision/detector/ground_prior.hpp"
 #include "vision/haar/cascade_xml.hpp"
 
 namespace percept::vision {
 
 namespace fs = std::filesystem;
 
-Detector Detector::load(const std::string& dir, const std::vector<std::string>& classes) {
+ModelInfo read_model_info(const std::string& path) {
+  YAML::Node y;
+  try {
+    y = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": cannot read the model manifest (" + e.what() + ")");
+  }
+  ModelInfo m;
+  try {
+    if (!y.IsMap() || !y["class"]) throw std::runtime_error("no 'class'");
+    m.cls = y["class"].as<std::string>();
+    if (y["margin"]) m.margin = y["margin"].as<double>();
+    if (y["object_size_cm"]) m.object_size_cm = y["object_size_cm"].as<double>();
+    if (y["outside"]) m.outside = y["outside"].as<double>();
+    m.voc_names = y["voc_names"] ? y["voc_names"].as<std::vector<std::string>>() : std::vector<std::string>{m.cls};
+    if (y["teams"]) m.teams = y["teams"].as<std::vector<std::string>>();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": not a model manifest (" + e.what() + ")");
+  }
+  if (m.margin < 0 || m.margin > 2 || m.object_size_cm < 0 || m.outside < 0 || m.outside > 0.9) {
+    throw std::runtime_error(path + ": margin, object_size_cm or outside out of range");
+  }
+  return m;
+}
+
+Detector Detector::load(const std::string& dir, const std::vector<std::string>& names) {
   Detector d;
-  for (const auto& cls : classes) {
+  for (const auto& name : names) {
+    const fs::path folder = fs::path(dir) / name;
+    if (!fs::is_directory(folder)) throw std::runtime_error(folder.string() + ": no such model folder");
     ClassModel m;
-    m.name = cls;
-    m.cascade = read_cascade_xml((fs::path(dir) / cls / "cascade.xml").string());
-    m.svm.load((fs::path(dir) / cls / "svm.yml").string());
+    m.info = read_model_info((folder / "manifest.yaml").string());
+    m.cascade = read_cascade_xml((folder / "cascade.xml").string());
+    m.svm.load((folder / "svm.yml").string());
+    if (fs::exists(folder / "team.yml")) {
+      m.team.emplace();
+      m.team->load((folder / "team.yml").string());
+    }
     d.add(std::move(m));
   }
   return d;
 }
 
-std::vector<Detection> Detector::detect(const cv::Mat& bgr, const ScanOptions& so, DetectStats* stats) const {
+namespace {
+
+// Merges overlapping accepted windows; a group's box is the mean of its
+// windows, its score the best.
+struct Group {
+  cv::Rect2d sum;
+  int count = 0;
+  double best = -1e9;
+};
+
+std::vector<Group> merge(const std::vector<cv::Rect>& kept, const std::vector<double>& scores) {
+  std::vector<int> labels;
+  const int n = cv::partition(kept, labels, [](const cv::Rect& a, const cv::Rect& b) {
+    return (a & b).area() > 0.3 * std::min(a.area(), b.area());
+  });
+  std::vector<Group> g(static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    Group& x = g[static_cast<std::size_t>(labels[i])];
+    x.sum.x += kept[i].x;
+    x.sum.y += kept[i].y;
+    x.sum.width += kept[i].width;
+    x.sum.height += kept[i].height;
+    ++x.count;
+    x.best = std::max(x.best, scores[i]);
+  }
+  return g;
+}
+
+}  // namespace
+
+std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions& o, const Eigen::Isometry3d* pose,
+                                        std::vector<ModelStats>* stats) const {
   cv::Mat grey;
   cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  const cv::Rect image({0, 0}, bgr.size());
   std::vector<Detection> out;
+  if (stats) stats->clear();
   for (const auto& m : models_) {
-    ScanOptions raw = so;
-    raw.min_neighbors = 0;  // the SVM looks at every accepted window; merging comes after
-    ScanStats ss;
-    const auto windows = scan(m.cascade, grey, raw, &ss);
+    ScanOptions so = o.scan;
+    so.min_neighbors = 0;  // the SVM looks at every accepted window; merging comes after
+    so.outside = m.info.outside;
+    std::optional<GroundPrior> prior;
+    if (o.ground_prior && pose && m.info.object_size_cm > 0) {
+      prior.emplace(camera_.intrinsics().width_px == bgr.cols ? camera_
+                                                               : camera::CameraModel(camera_.intrinsics().resized(bgr.cols, bgr.rows)),
+                    *pose, m.info.object_size_cm);
+      const double margin = m.info.margin, tol = o.prior_tolerance, outside = m.info.outside;
+      so.rows = [&prior, margin, tol, outside](double window_px) {
+        return prior->window_rows(window_px, window_px / (1 + margin), tol, static_cast<int>(std::lround(outside * window_px)));
+      };
+    }
+    ModelStats ms;
+    ms.cls = m.info.cls;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto windows = scan(m.cascade, grey, so, &ms.scan);
+    const auto t1 = std::chrono::steady_clock::now();
     std::vector<cv::Rect> kept;
     std::vector<double> scores;
     for (const auto& w : windows) {
-      const double dval = m.svm.decision(bgr(w));
-      if (dval > 0) {
+      const double d = o.svm_stage ? m.svm.decision(bgr(w)) : 1.0;
+      if (d > 0) {
         kept.push_back(w);
-        scores.push_back(dval);
+        scores.push_back(d);
       }
     }
-    if (stats) {
-      stats->windows += ss.windows;
-      stats->cascade_accepted += static_cast<long>(windows.size());
-      stats->svm_rejected += static_cast<long>(windows.size() - kept.size());
-    }
-    // Merge overlapping windows; a merged detection's confidence is its best window's.
-    std::vector<int> labels;
-    const int groups = cv::partition(kept, labels, [](const cv::Rect& a, const cv::Rect& b) {
-      return (a & b).area() > 0.3 * std::min(a.area(), b.area());
-    });
-    std::vector<cv::Rect2d> sum(static_cast<std::size_t>(groups));
-    std::vector<int> count(static_cast<std::size_t>(groups), 0);
-    std::vector<double> best(static_cast<std::size_t>(groups), -1e9);
-    for (std::size_t i = 0; i < kept.size(); ++i) {
-      const auto g = static_cast<std::size_t>(labels[i]);
-      sum[g].x += kept[i].x;
-      sum[g].y += kept[i].y;
-      sum[g].width += kept[i].width;
-      sum[g].height += kept[i].height;
-      ++count[g];
-      best[g] = std::max(best[g], scores[i]);
-    }
-    for (std::size_t g = 0; g < sum.size(); ++g) {
-      if (count[g] < std::max(1, so.min_neighbors)) continue;
-      const double n = count[g];
+    ms.cascade_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    ms.svm_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+    ms.cascade_accepted = static_cast<long>(windows.size());
+    ms.svm_rejected = static_cast<long>(windows.size() - kept.size());
+    for (const auto& g : merge(kept, scores)) {
+      if (g.count < std::max(1, o.scan.min_neighbors)) continue;
+      const double n = g.count, f = 1.0 / (1.0 + m.info.margin);
+      const cv::Rect2d w(g.sum.x / n, g.sum.y / n, g.sum.width / n, g.sum.height / n);
+      const cv::Rect2d obj(w.x + w.width * (1 - f) / 2, w.y + w.height * (1 - f) / 2, w.width * f, w.height * f);
       Detection d;
-      d.cls = m.name;
-      d.box = cv::Rect(static_cast<int>(sum[g].x / n), static_cast<int>(sum[g].y / n), static_cast<int>(sum[g].width / n),
-                       static_cast<int>(sum[g].height / n));
+      d.cls = m.info.cls;
+      d.box = cv::Rect(cv::Point(static_cast<int>(std::lround(obj.x)), static_cast<int>(std::lround(obj.y))),
+                       cv::Point(static_cast<int>(std::lround(obj.br().x)), static_cast<int>(std::lround(obj.br().y)))) &
+              image;
+      if (d.box.empty()) continue;
       d.centroid = {d.box.x + d.box.width / 2.0, d.box.y + d.box.height / 2.0};
-      d.confidence = SvmStage::confidence(best[g]);
+      d.confidence = o.svm_stage ? SvmStage::confidence(g.best) : 0.5;
+      if (m.team) d.team = m.team->classify(bgr(cv::Rect(w) & image));
       out.push_back(d);
     }
+    if (stats) stats->push_back(std::move(ms));
   }
   return out;
 }

@@ -1,52 +1,93 @@
 #pragma once
-// Detector: for each object class, its boosted cascade proposes windows over
-// an image pyramid and its SVM stage keeps the real ones (seed 000, Fig. 7);
-// overlapping detections are merged; each carries a confidence in 0..1.
-// A model folder holds one sub-folder per class with cascade.xml and
-// svm.yml, as percept-train writes them.
+// Detector: for each object model, its boosted cascade proposes windows and
+// its SVM stage keeps the real ones (seed 000, Fig. 7); overlapping
+// detections are merged; each carries a confidence in 0..1, and a robot its
+// team colour.
+//
+// A model folder holds one sub-folder per model, as percept-train writes it:
+// cascade.xml, svm.yml, team.yml (robots only) and manifest.yaml (the class,
+// the crop margin, the object's size for the ground prior, how far a window may
+// pass the image edge, the teams).
+//
+// With the camera's pose, each window size is searched only on the rows
+// where an object of the model's height standing on the floor looks that
+// size (GroundPrior).
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include "camera/camera_model.hpp"
+#include "vision/detector/team_classifier.hpp"
 #include "vision/haar/cascade.hpp"
 #include "vision/haar/detector.hpp"
 #include "vision/haar/svm_stage.hpp"
 
 namespace percept::vision {
 
+struct ModelInfo {
+  std::string cls;              // what the model finds: ball, robot, goal
+  std::vector<std::string> voc_names;  // the dataset classes it was trained on
+  std::vector<std::string> teams;      // robots: the marker colours it tells apart
+  double margin = 0.15;         // the window is this much larger than the object's box
+  double object_size_cm = 0;  // side profile for the ground prior (GroundPrior); 0: none
+  double outside = 0;           // share of a window that may pass the image edge
+};
+
 struct ClassModel {
-  std::string name;
+  ModelInfo info;
   Cascade cascade;
   SvmStage svm;
+  std::optional<TeamClassifier> team;
 };
 
 struct Detection {
   std::string cls;
-  cv::Rect box;
+  std::string team;  // robots: the marker colour
+  cv::Rect box;      // the object's box (the window less its margin), inside the image
   cv::Point2d centroid;
   double confidence = 0;
 };
 
-struct DetectStats {
-  long windows = 0;
+struct ModelStats {
+  std::string cls;
+  ScanStats scan;  // windows, flat ones, rejections per stage
   long cascade_accepted = 0;
   long svm_rejected = 0;
+  double cascade_ms = 0, svm_ms = 0;
+};
+
+struct DetectOptions {
+  ScanOptions scan;           // its rows and outside are set per model
+  bool ground_prior = true;   // needs the camera pose
+  double prior_tolerance = 0.35;
+  bool svm_stage = true;      // false: the cascade alone (to compare)
 };
 
 class Detector {
  public:
-  // Loads <dir>/<class>/cascade.xml and svm.yml for each class; throws
-  // std::runtime_error naming the missing, truncated or wrong file.
-  static Detector load(const std::string& dir, const std::vector<std::string>& classes);
+  // Loads <dir>/<model>/ for each model; throws std::runtime_error naming
+  // the missing, truncated or wrong file.
+  static Detector load(const std::string& dir, const std::vector<std::string>& models);
   void add(ClassModel model) { models_.push_back(std::move(model)); }
+  void set_camera(const camera::CameraModel& camera) { camera_ = camera; }
 
-  std::vector<Detection> detect(const cv::Mat& bgr, const ScanOptions& scan_options, DetectStats* stats = nullptr) const;
+  // `robot_T_camera`: the camera's pose for the ground prior (nullptr: the
+  // whole image at every scale).
+  std::vector<Detection> detect(const cv::Mat& bgr, const DetectOptions& options,
+                                const Eigen::Isometry3d* robot_T_camera = nullptr,
+                                std::vector<ModelStats>* stats = nullptr) const;
   const std::vector<ClassModel>& models() const { return models_; }
 
  private:
   std::vector<ClassModel> models_;
+  camera::CameraModel camera_;
 };
+
+// Reads a model folder's manifest.yaml; throws naming the file.
+ModelInfo read_model_info(const std::string& path);
 
 }  // namespace percept::vision

@@ -19,11 +19,22 @@ struct Sample {
 
 }  // namespace
 
-std::optional<cv::Rect> object_crop(const cv::Rect& box, cv::Point centre, double margin, cv::Size image) {
+std::optional<cv::Rect> object_crop(const cv::Rect& box, cv::Point centre, double margin, cv::Size image, double outside) {
   const int side = static_cast<int>(std::max(box.width, box.height) * (1 + margin));
   const cv::Rect sq(centre.x - side / 2, centre.y - side / 2, side, side);
-  if ((sq & cv::Rect({0, 0}, image)) != sq) return std::nullopt;
+  const int reach = static_cast<int>(outside * side);
+  const cv::Rect allowed(-reach, -reach, image.width + 2 * reach, image.height + 2 * reach);
+  if ((sq & allowed) != sq) return std::nullopt;
   return sq;
+}
+
+cv::Mat crop_with_border(const cv::Mat& image, const cv::Rect& r) {
+  const cv::Rect inside = r & cv::Rect({0, 0}, image.size());
+  if (inside == r) return image(r).clone();
+  cv::Mat out;
+  cv::copyMakeBorder(image(inside), out, inside.y - r.y, r.br().y - inside.br().y, inside.x - r.x, r.br().x - inside.br().x,
+                     cv::BORDER_REPLICATE);
+  return out;
 }
 
 bool clear_of(const cv::Rect& window, const std::vector<cv::Rect>& objects) {

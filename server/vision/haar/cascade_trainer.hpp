@@ -52,8 +52,14 @@ Cascade train_cascade(const std::vector<cv::Mat>& positives, const std::vector<B
 
 // The square crop a positive is taken from: centred on `centre` (the box's
 // centre, or the object's centroid when known), `margin` (a fraction of the
-// box's longer side) larger than the box; nullopt if it leaves the image.
-std::optional<cv::Rect> object_crop(const cv::Rect& box, cv::Point centre, double margin, cv::Size image);
+// box's longer side) larger than the box; nullopt if it passes the image
+// edge by more than `outside` of its side (an object cut by the edge).
+std::optional<cv::Rect> object_crop(const cv::Rect& box, cv::Point centre, double margin, cv::Size image,
+                                    double outside = 0);
+
+// The pixels of `r` in `image`, the image's border repeated where r passes
+// it (as the scan pads windows that pass the edge).
+cv::Mat crop_with_border(const cv::Mat& image, const cv::Rect& r);
 
 // True if no more than a fifth of `window` lies on any of `objects` (a
 // negative must not be mostly an object of the class).

@@ -1,43 +1,92 @@
 #include "vision/haar/detector.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
 namespace percept::vision {
+namespace {
+
+// Scans one band of one pyramid level: `band` is the resized image whose
+// pixel (0, 0) is original pixel `origin`; windows with scaled top rows
+// [y0, y1].
+void scan_band(const Cascade& c, const cv::Mat& band, double s, cv::Point origin, int y0, int y1, cv::Size original,
+               std::vector<cv::Rect>& hits, ScanStats* stats) {
+  const IntegralImage ii(band);
+  const int step = s > 2.0 ? 1 : 2;
+  const cv::Size win(static_cast<int>(std::lround(c.window.width * s)), static_cast<int>(std::lround(c.window.height * s)));
+  y0 = std::max(y0, 0);
+  y1 = std::min(y1, band.rows - c.window.height);
+  for (int y = y0; y <= y1; y += step) {
+    for (int x = 0; x + c.window.width <= band.cols; x += step) {
+      const int passed = c.stages_passed(ii, {x, y});
+      if (stats) {
+        ++stats->windows;
+        if (passed < 0) {
+          ++stats->flat;
+        } else if (passed < static_cast<int>(c.stages.size())) {
+          ++stats->rejected_at[static_cast<std::size_t>(passed)];
+        }
+      }
+      if (passed == static_cast<int>(c.stages.size())) {
+        const cv::Rect r(origin.x + static_cast<int>(std::lround(x * s)), origin.y + static_cast<int>(std::lround(y * s)),
+                         win.width, win.height);
+        const cv::Rect inside = r & cv::Rect({0, 0}, original);
+        if (!inside.empty()) hits.push_back(inside);
+      }
+    }
+  }
+}
+
+}  // namespace
 
 std::vector<cv::Rect> scan(const Cascade& c, const cv::Mat& gray, const ScanOptions& o, ScanStats* stats) {
   std::vector<cv::Rect> hits;
   if (stats) stats->rejected_at.assign(c.stages.size(), 0);
   const cv::Size min = o.min_size.width > 0 ? o.min_size : c.window;
   const cv::Size max = o.max_size.width > 0 ? o.max_size : gray.size();
-  cv::Mat scaled;
-  for (double s = 1.0;; s *= o.scale_factor) {
+  // Below the window's own size the image is upsampled (scale < 1).
+  const double first = std::min(1.0, std::max(static_cast<double>(min.width) / c.window.width,
+                                              static_cast<double>(min.height) / c.window.height));
+  cv::Mat scaled, padded;
+  for (double s = first;; s *= o.scale_factor) {
     const cv::Size win(static_cast<int>(std::lround(c.window.width * s)), static_cast<int>(std::lround(c.window.height * s)));
-    if (win.width > max.width || win.height > max.height || win.width > gray.cols || win.height > gray.rows) break;
+    const int px = static_cast<int>(std::lround(o.outside * win.width));
+    const int py = static_cast<int>(std::lround(o.outside * win.height));
+    if (win.width > max.width || win.height > max.height || win.width > gray.cols + 2 * px ||
+        win.height > gray.rows + 2 * py) {
+      break;
+    }
     if (win.width < min.width || win.height < min.height) continue;
-    const cv::Size sz(static_cast<int>(std::lround(gray.cols / s)), static_cast<int>(std::lround(gray.rows / s)));
+    const cv::Size sz(static_cast<int>(std::lround((gray.cols + 2 * px) / s)),
+                      static_cast<int>(std::lround((gray.rows + 2 * py) / s)));
     if (sz.width < c.window.width || sz.height < c.window.height) break;
-    cv::resize(gray, scaled, sz, 0, 0, cv::INTER_LINEAR);
-    const IntegralImage ii(scaled);
-    const int step = s > 2.0 ? 1 : 2;
-    for (int y = 0; y + c.window.height <= sz.height; y += step) {
-      for (int x = 0; x + c.window.width <= sz.width; x += step) {
-        const int passed = c.stages_passed(ii, {x, y});
-        if (stats) {
-          ++stats->windows;
-          if (passed < 0) {
-            ++stats->flat;
-          } else if (passed < static_cast<int>(c.stages.size())) {
-            ++stats->rejected_at[static_cast<std::size_t>(passed)];
-          }
-        }
-        if (passed == static_cast<int>(c.stages.size())) {
-          hits.push_back(cv::Rect(static_cast<int>(std::lround(x * s)), static_cast<int>(std::lround(y * s)), win.width,
-                                  win.height) & cv::Rect(0, 0, gray.cols, gray.rows));  // rounding may pass the border
-        }
+    std::vector<std::pair<int, int>> bands;
+    if (o.rows) {
+      bands = o.rows(win.height);
+    } else {
+      bands = {{-py, gray.rows + py - win.height}};
+    }
+    for (const auto& [top, last] : bands) {
+      // The original rows this band's windows cover (a pixel more each side
+      // for the interpolation), padded where they pass the image.
+      const int a = std::max(-py, top - 1);
+      const int b = std::min(gray.rows + py, last + win.height + 1);
+      if (b - a < win.height) continue;
+      const cv::Mat* src = &gray;
+      cv::Range rows(std::max(0, a), std::min(gray.rows, b));
+      if (px > 0 || a < 0 || b > gray.rows) {
+        cv::copyMakeBorder(gray.rowRange(rows), padded, rows.start - a, b - rows.end, px, px, cv::BORDER_REPLICATE);
+        src = &padded;
+        rows = cv::Range::all();
       }
+      const int band_rows = static_cast<int>(std::lround((b - a) / s));
+      if (band_rows < c.window.height) continue;
+      cv::resize(src->rowRange(rows), scaled, {sz.width, band_rows}, 0, 0, cv::INTER_LINEAR);
+      scan_band(c, scaled, s, {-px, a}, static_cast<int>(std::floor((top - a) / s)),
+                static_cast<int>(std::ceil((last - a) / s)), gray.size(), hits, stats);
     }
   }
   if (o.min_neighbors > 0) cv::groupRectangles(hits, o.min_neighbors, 0.2);

@@ -2,7 +2,15 @@
 // Multi-scale scan of a cascade over an image, as cv::CascadeClassifier
 // does it (an image pyramid, every second pixel up to scale 2, every pixel
 // beyond), then overlapping hits grouped (cv::groupRectangles).
+//
+// Two additions: windows smaller than the cascade's (min_size below the
+// window) are searched on an upsampled image, and `rows`, when set, limits
+// each window size to bands of rows (the ground prior), so only those bands
+// are resized and scanned; `outside` lets windows reach past the image edge
+// (top rows then count from minus the reach).
 
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -16,6 +24,12 @@ struct ScanOptions {
   cv::Size min_size{0, 0};  // 0: the window
   cv::Size max_size{0, 0};  // 0: the image
   int min_neighbors = 2;    // 0: every accepted window, ungrouped
+  // Share of a window that may lie outside the image (its pixels repeat the
+  // border), for objects cut by the image edge; 0: windows inside only.
+  double outside = 0;
+  // Window top rows [first, last] to search for a window of this height
+  // (original pixels); empty function: every row.
+  std::function<std::vector<std::pair<int, int>>(double window_px)> rows;
 };
 
 struct ScanStats {

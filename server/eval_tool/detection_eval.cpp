@@ -1,0 +1,72 @@
+#include "eval_tool/detection_eval.hpp"
+
+#include <algorithm>
+#include <tuple>
+
+namespace percept::eval {
+
+double iou(const cv::Rect& a, const cv::Rect& b) {
+  const double i = (a & b).area();
+  return i / (a.area() + b.area() - i);
+}
+
+namespace {
+
+int height_bucket(int h) {
+  for (int edge : {64, 32, 16}) {
+    if (h >= edge) return edge;
+  }
+  return 8;
+}
+
+}  // namespace
+
+void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& truth,
+           const std::vector<vision::Detection>& dets, const vision::ModelStats& st, Tally& t) {
+  ++t.images;
+  t.cascade_ms += st.cascade_ms;
+  t.svm_ms += st.svm_ms;
+  t.windows += st.scan.windows;
+  t.cascade_accepted += st.cascade_accepted;
+  t.svm_rejected += st.svm_rejected;
+  if (t.rejected_at.size() < st.scan.rejected_at.size()) t.rejected_at.resize(st.scan.rejected_at.size(), 0);
+  for (std::size_t i = 0; i < st.scan.rejected_at.size(); ++i) t.rejected_at[i] += st.scan.rejected_at[i];
+
+  std::vector<const vision::VocObject*> gt;
+  for (const auto& o : truth) {
+    if (std::find(m.voc_names.begin(), m.voc_names.end(), o.name) != m.voc_names.end()) gt.push_back(&o);
+  }
+  std::vector<int> match(gt.size(), -1);  // detection index per object
+  // Best IoU first: every (detection, object) pair above 0.5, sorted.
+  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
+  for (std::size_t d = 0; d < dets.size(); ++d) {
+    if (dets[d].cls != m.cls) continue;
+    for (std::size_t k = 0; k < gt.size(); ++k) {
+      const double v = iou(dets[d].box, gt[k]->box);
+      if (v >= 0.5) pairs.emplace_back(v, d, k);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const auto& a, const auto& b) { return std::get<0>(a) > std::get<0>(b); });
+  std::vector<bool> det_used(dets.size(), false);
+  for (const auto& [v, d, k] : pairs) {
+    if (det_used[d] || match[k] >= 0) continue;
+    det_used[d] = true;
+    match[k] = static_cast<int>(d);
+  }
+  for (std::size_t d = 0; d < dets.size(); ++d) {
+    if (dets[d].cls == m.cls && !det_used[d]) ++t.false_alarms;
+  }
+  for (std::size_t k = 0; k < gt.size(); ++k) {
+    if (gt[k]->difficult) continue;
+    ++t.must;
+    auto& bucket = t.by_height[height_bucket(gt[k]->box.height)];
+    ++bucket.first;
+    if (match[k] < 0) continue;
+    ++t.found;
+    ++bucket.second;
+    const auto& det = dets[static_cast<std::size_t>(match[k])];
+    if (gt[k]->team.empty() || det.team == gt[k]->team) ++t.classified;
+  }
+}
+
+}  // namespace percept::eval

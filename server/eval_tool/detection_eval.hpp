@@ -1,0 +1,42 @@
+#pragma once
+// Scoring detections against a labelled image, per model and per
+// illumination level.
+//
+// Matching rule: a detection matches a ground-truth object of its model's
+// dataset classes (the manifest's voc_names) if their boxes overlap with
+// IoU >= 0.5 (PASCAL VOC's rule); each object matches at most one
+// detection, best IoU first. Objects marked difficult (less than half
+// visible, or under 8 px tall, for percept-sim data) count neither way: a
+// detection of one is neither a hit nor a false alarm.
+//
+// Classification rate (the paper's Tables 4 and 6, "objects classified
+// correctly"): the share of the objects that must be found which are
+// detected with the right class, and, for robots, the right team colour
+// (teammate or opponent follows from the colour). For ball and goal it
+// equals the recall.
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "vision/dataset/voc.hpp"
+#include "vision/detector/detector.hpp"
+
+namespace percept::eval {
+
+struct Tally {
+  long images = 0, must = 0, found = 0, classified = 0, false_alarms = 0;
+  std::map<int, std::pair<long, long>> by_height;  // height bucket (px, lower edge) -> (must, found)
+  double cascade_ms = 0, svm_ms = 0;
+  std::vector<long> rejected_at;  // windows rejected per stage
+  long windows = 0, cascade_accepted = 0, svm_rejected = 0;
+};
+
+// Adds one image's result for model `m` to `t`.
+void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& truth,
+           const std::vector<vision::Detection>& detections, const vision::ModelStats& stats, Tally& t);
+
+double iou(const cv::Rect& a, const cv::Rect& b);
+
+}  // namespace percept::eval

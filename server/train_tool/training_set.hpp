@@ -1,0 +1,44 @@
+#pragma once
+// What percept-train takes from a VOC dataset for one model: the object
+// crops (grey at the window size for the cascade, colour for the SVM stage,
+// with their team), every image as a background to mine negatives from, and
+// the object's size for the ground prior, estimated from the head poses in
+// percept-sim's manifest.
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "camera/camera_model.hpp"
+#include "camera/head_geometry.hpp"
+#include "vision/haar/cascade_trainer.hpp"
+
+namespace percept::train {
+
+struct GatherOptions {
+  std::vector<std::string> voc_names;  // the VOC classes that are this model's objects
+  cv::Size window{20, 20};
+  double margin = 0.15;
+  double outside = 0;  // share of a crop that may pass the image edge
+  int min_box_px = 8;
+  camera::Intrinsics intrinsics;
+  camera::HeadGeometry head;
+};
+
+struct TrainingSet {
+  std::vector<cv::Mat> positives;         // grey, window-sized, and their mirror images
+  std::vector<cv::Mat> colour_positives;  // colour crops, likewise
+  std::vector<std::string> teams;         // per colour positive ("" without a team)
+  std::vector<vision::Background> backgrounds;
+  std::vector<std::string> image_paths;   // per background
+  std::vector<double> sizes_cm;           // GroundPrior profile size per whole object with a known head pose
+  std::size_t images = 0;
+};
+
+TrainingSet gather(const std::string& dataset, const GatherOptions& options);
+
+// Median of the estimates; 0 when there are none.
+double median_size(std::vector<double> sizes_cm);
+
+}  // namespace percept::train

@@ -1,0 +1,81 @@
+#include <gtest/gtest.h>
+
+#include <optional>
+
+#include "camera/head_geometry.hpp"
+#include "render/renderer.hpp"
+#include "vision/detector/ground_prior.hpp"
+
+namespace percept::vision {
+namespace {
+
+const sim::ObjectTruth* ball_of(const sim::RenderedFrame& f) {
+  for (const auto& t : f.objects) {
+    if (t.kind == sim::Kind::kBall) return &t;
+  }
+  return nullptr;
+}
+
+// The profile size estimated from one rendered ball predicts the box
+// height of the ball at other tilts, distances and bearings from the row its
+// box ends on.
+TEST(GroundPrior, PredictsTheRenderedBallsHeightAtItsRow) {
+  const camera::Intrinsics k;
+  sim::RenderOptions clean;
+  clean.noise = clean.vignetting = clean.motion_blur = false;
+  const sim::Renderer r(k, {}, sim::FieldSpec{});
+  const camera::CameraModel cam(k);
+  const auto render_ball = [&](double tilt, double dist, double side) {
+    sim::World w;
+    w.self.pose = {0, 0, 0};
+    w.self.tilt_deg = tilt;
+    w.ball.pos_cm = {dist, side};
+    const auto f = r.render(w, clean, 1);
+    const auto* b = ball_of(f);
+    return b && b->visible_fraction >= 0.9 && b->box.y + b->box.height < k.height_px ? std::optional(b->box) : std::nullopt;
+  };
+  const auto one = render_ball(35, 75, 0);
+  ASSERT_TRUE(one);
+  const auto size = GroundPrior::profile_size(cam, r.head().camera_in_robot(0, 35), *one);
+  ASSERT_TRUE(size);
+  EXPECT_NEAR(*size, 2 * sim::FieldSpec{}.ball_radius_cm, 1.5);  // a sphere's profile is a little smaller than its cube's
+  int checked = 0;
+  for (double tilt : {20.0, 35.0, 50.0}) {
+    const auto pose = r.head().camera_in_robot(0, tilt);
+    const GroundPrior prior(cam, pose, *size);
+    for (double dist = 25; dist <= 150; dist += 12.5) {
+      for (double side : {-15.0, 0.0, 15.0}) {
+        const auto b = render_ball(tilt, dist, side);
+        if (!b) continue;
+        const auto range = prior.height_range(b->y + b->height - 1);
+        ASSERT_TRUE(range) << "tilt " << tilt << " dist " << dist;
+        EXPECT_GE(b->height, range->first * 0.88 - 1) << "tilt " << tilt << " dist " << dist << " side " << side;
+        EXPECT_LE(b->height, range->second * 1.12 + 1) << "tilt " << tilt << " dist " << dist << " side " << side;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 30);
+}
+
+TEST(GroundPrior, NoObjectsAboveTheHorizonAndBandsOnlyWhereTheSizeFits) {
+  const camera::CameraModel cam;
+  const camera::HeadGeometry head;
+  const GroundPrior prior(cam, head.camera_in_robot(0, 15), 4.3);
+  EXPECT_FALSE(prior.height_range(0));  // the top row looks above the horizon at 15 degrees down
+  const auto near = prior.height_range(470);
+  const auto far = prior.height_range(260);
+  ASSERT_TRUE(near && far);
+  EXPECT_GT(near->first, 1.5 * far->second);  // nearer the bottom, larger
+  // A window for an object of the bottom row's size: only rows near the bottom.
+  const double h = near->first;
+  const auto rows = prior.window_rows(h * 1.15, h, 0.2);
+  ASSERT_FALSE(rows.empty());
+  EXPECT_GT(rows.front().first, 300);
+  EXPECT_EQ(rows.back().second, 480 - static_cast<int>(std::ceil(h * 1.15)));
+  // Windows may pass the bottom edge when asked to.
+  EXPECT_GT(prior.window_rows(h * 1.15, h, 0.2, 20).back().second, rows.back().second);
+}
+
+}  // namespace
+}  // namespace percept::vision
