@@ -19,4 +19,4 @@ add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE percept_render benchmark::benchmark percept_warnings)
 
 add_executable(detector_bench detector_bench.cpp)
-target_link_libraries(detector_bench PRIVATE percept_haar percept_render percept_warnings)
+target_link_libraries(detector_bench PRIVATE percept_detector percept_render percept_warnings)

@@ -1,15 +1,21 @@
-// Our cascade scan against cv::CascadeClassifier::detectMultiScale with the
-// same cascade file and the same scan settings, on the same 640x480
-// simulated frames, side by side in one run, one core; prints milliseconds
-// per frame and the ratio (and JSON with --json).
-//   detector_bench [--cascade FILE] [--frames N] [--json FILE]
-// Without --cascade it first trains a ball cascade on simulated images.
+// The whole detector (cascade + SVM stage, every model, with and without the
+// ground prior) against cv::CascadeClassifier::detectMultiScale with the
+// same cascade files, on the same 640x480 simulated frames, side by side in
+// one run, one core. Prints milliseconds per frame, the ball recall each
+// reaches on the frames (must-find balls, IoU >= 0.5), and the ratio; JSON
+// with --json.
+//   detector_bench [--models DIR (models)] [--classes ball,robot] [--frames N (40)] [--json FILE]
+//
+// detectMultiScale cannot search below its cascade's window (20 px, a ball
+// of 17 px), so it runs at min size = the window and scale factor 1.15, its
+// best recall on these frames; ours searches from 10 px (upsampled).
 
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include <opencv2/core/utility.hpp>
@@ -17,101 +23,132 @@
 #include <opencv2/objdetect.hpp>
 
 #include "render/renderer.hpp"
-#include "vision/haar/cascade_trainer.hpp"
-#include "vision/haar/cascade_xml.hpp"
-#include "vision/haar/detector.hpp"
+#include "vision/detector/detector.hpp"
 #include "world/world_generator.hpp"
 
 using namespace percept;
 
 namespace {
 
-cv::Mat grey(const cv::Mat& bgr) {
-  cv::Mat g;
-  cv::cvtColor(bgr, g, cv::COLOR_BGR2GRAY);
-  return g;
+double iou(const cv::Rect& a, const cv::Rect& b) {
+  const double i = (a & b).area();
+  return i / (a.area() + b.area() - i);
 }
 
-vision::Cascade train_ball_cascade(const sim::Renderer& r) {
-  std::vector<cv::Mat> positives;
-  std::vector<vision::Background> backgrounds;
-  sim::RenderOptions opt;
-  for (std::uint64_t seed = 1; seed < 600; ++seed) {
-    sim::World w = sim::random_world(seed);
-    const auto f = r.render(w, opt, seed);
-    for (const auto& t : f.objects) {
-      if (t.kind != sim::Kind::kBall || t.visible_fraction < 0.95 || t.box.height < 12) continue;
-      const auto crop_box = vision::object_crop(t.box, {static_cast<int>(t.centroid.x), static_cast<int>(t.centroid.y)}, 0.15, f.image.size());
-      if (!crop_box) continue;
-      const cv::Rect sq = *crop_box;
-      cv::Mat crop;
-      cv::resize(grey(f.image)(sq), crop, {20, 20}, 0, 0, cv::INTER_AREA);
-      positives.push_back(crop);
-      backgrounds.push_back({grey(f.image), {t.box}});
+// Must-find balls of the frame that some box (an object box) matches.
+int balls_found(const sim::RenderedFrame& f, const std::vector<cv::Rect>& boxes, int* must) {
+  int hits = 0;
+  for (const auto& t : f.objects) {
+    if (t.kind != sim::Kind::kBall || t.visible_fraction < 0.5 || t.box.height < 8) continue;
+    ++*must;
+    for (const auto& b : boxes) {
+      if (iou(b, t.box) >= 0.5) {
+        ++hits;
+        break;
+      }
     }
   }
-  vision::CascadeTrainOptions o;
-  o.stages = 12;
-  o.max_features = 4000;
-  std::fprintf(stderr, "training a ball cascade on %zu positives...\n", positives.size());
-  return vision::train_cascade(positives, backgrounds, o);
+  return hits;
 }
+
+struct Side {
+  const char* name;
+  double seconds = 0;
+  int found = 0, must = 0;
+};
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string cascade_path, json;
-  int frames = 30;
+  std::string models = "models", classes = "ball,robot", json;
+  int frames = 40;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--cascade") && i + 1 < argc) cascade_path = argv[++i];
+    if (!std::strcmp(argv[i], "--models") && i + 1 < argc) models = argv[++i];
+    else if (!std::strcmp(argv[i], "--classes") && i + 1 < argc) classes = argv[++i];
     else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json = argv[++i];
     else {
-      std::printf("usage: detector_bench [--cascade FILE] [--frames N (30)] [--json FILE]\n");
+      std::printf("usage: detector_bench [--models DIR (models)] [--classes ball,robot] [--frames N (40)] [--json FILE]\n");
       return std::strcmp(argv[i], "--help") == 0 ? 0 : 2;
     }
   }
   cv::setNumThreads(1);  // one core, both sides
+  std::vector<std::string> names;
+  std::stringstream cs(classes);
+  for (std::string c; std::getline(cs, c, ',');) names.push_back(c);
+  const vision::Detector detector = vision::Detector::load(models, names);
+  std::vector<cv::CascadeClassifier> theirs;
+  for (const auto& n : names) theirs.emplace_back((std::filesystem::path(models) / n / "cascade.xml").string());
   const sim::Renderer r({}, {}, sim::FieldSpec{});
-  vision::Cascade cascade;
-  if (cascade_path.empty()) {
-    cascade = train_ball_cascade(r);
-    cascade_path = (std::filesystem::temp_directory_path() / "percept-bench-cascade.xml").string();
-    vision::write_cascade_xml(cascade, cascade_path);
-  } else {
-    cascade = vision::read_cascade_xml(cascade_path);
+  std::vector<sim::RenderedFrame> shots;
+  std::vector<Eigen::Isometry3d> poses;
+  for (int i = 0; i < frames; ++i) {
+    const sim::World w = sim::random_world(90'000 + static_cast<std::uint64_t>(i));
+    shots.push_back(r.render(w, {}, 1));
+    poses.push_back(r.head().camera_in_robot(w.self.pan_deg, w.self.tilt_deg));
   }
-  cv::CascadeClassifier theirs(cascade_path);
-  std::vector<cv::Mat> images;
-  for (int i = 0; i < frames; ++i) images.push_back(grey(r.render(sim::random_world(90'000 + static_cast<std::uint64_t>(i)), {}, 1).image));
-
-  vision::ScanOptions so;
-  so.scale_factor = 1.15;
-  so.min_size = {14, 14};
-  so.min_neighbors = 2;
-  double ours_s = 0, theirs_s = 0;
-  long ours_n = 0, theirs_n = 0;
-  for (int rep = 0; rep < 3; ++rep) {  // interleaved, so both see the same machine
-    for (const auto& img : images) {
+  vision::DetectOptions prior;
+  prior.scan.scale_factor = 1.15;
+  prior.scan.min_size = {10, 10};
+  prior.scan.min_neighbors = 1;
+  vision::DetectOptions whole = prior;
+  whole.ground_prior = false;
+  Side ours{"percept, ground prior"}, full{"percept, whole image"}, cv{"cv::detectMultiScale"};
+  const std::size_t ball = static_cast<std::size_t>(std::find(names.begin(), names.end(), "ball") - names.begin());
+  const auto ball_boxes = [](const std::vector<vision::Detection>& d) {
+    std::vector<cv::Rect> b;
+    for (const auto& x : d) {
+      if (x.cls == "ball") b.push_back(x.box);
+    }
+    return b;
+  };
+  for (int rep = 0; rep < 2; ++rep) {  // interleaved, so all sides see the same machine
+    for (std::size_t i = 0; i < shots.size(); ++i) {
+      const cv::Mat& img = shots[i].image;
       auto t0 = std::chrono::steady_clock::now();
-      ours_n += static_cast<long>(vision::scan(cascade, img, so).size());
+      const auto a = detector.detect(img, prior, &poses[i]);
       auto t1 = std::chrono::steady_clock::now();
-      std::vector<cv::Rect> found;
-      theirs.detectMultiScale(img, found, so.scale_factor, so.min_neighbors, 0, so.min_size);
+      const auto b = detector.detect(img, whole, &poses[i]);
       auto t2 = std::chrono::steady_clock::now();
-      theirs_n += static_cast<long>(found.size());
-      ours_s += std::chrono::duration<double>(t1 - t0).count();
-      theirs_s += std::chrono::duration<double>(t2 - t1).count();
+      cv::Mat grey;
+      cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
+      std::vector<cv::Rect> theirs_ball;
+      for (std::size_t m = 0; m < theirs.size(); ++m) {
+        std::vector<cv::Rect> found;
+        theirs[m].detectMultiScale(grey, found, 1.15, 1, 0, detector.models()[m].cascade.window);
+        if (m == ball) {
+          const double f = 1.0 / (1.0 + detector.models()[m].info.margin);  // window -> object box
+          for (const auto& w : found) {
+            theirs_ball.emplace_back(static_cast<int>(w.x + w.width * (1 - f) / 2), static_cast<int>(w.y + w.height * (1 - f) / 2),
+                                     static_cast<int>(w.width * f), static_cast<int>(w.height * f));
+          }
+        }
+      }
+      auto t3 = std::chrono::steady_clock::now();
+      ours.seconds += std::chrono::duration<double>(t1 - t0).count();
+      full.seconds += std::chrono::duration<double>(t2 - t1).count();
+      cv.seconds += std::chrono::duration<double>(t3 - t2).count();
+      if (rep == 0) {
+        ours.found += balls_found(shots[i], ball_boxes(a), &ours.must);
+        full.found += balls_found(shots[i], ball_boxes(b), &full.must);
+        cv.found += balls_found(shots[i], theirs_ball, &cv.must);
+      }
     }
   }
-  const double n = 3.0 * frames;
-  std::printf("%-32s %10s %14s\n", "640x480, one core", "ms/frame", "detections");
-  std::printf("%-32s %10.2f %14.2f\n", "percept scan (cascade only)", 1000 * ours_s / n, static_cast<double>(ours_n) / n);
-  std::printf("%-32s %10.2f %14.2f\n", "cv::detectMultiScale", 1000 * theirs_s / n, static_cast<double>(theirs_n) / n);
-  std::printf("ratio (detectMultiScale / ours): %.2f  [%zu stages]\n", theirs_s / ours_s, cascade.stages.size());
+  const double n = 2.0 * frames;
+  std::printf("640x480, one core, models %s (%zu), %d frames\n", classes.c_str(), names.size(), frames);
+  std::printf("%-30s %10s %12s\n", "", "ms/frame", "ball recall");
+  for (const Side* s : {&ours, &full, &cv}) {
+    std::printf("%-30s %10.2f %11.1f%%\n", s->name, 1000 * s->seconds / n, 100.0 * s->found / std::max(1, s->must));
+  }
+  std::printf("ratio detectMultiScale / percept (ground prior): %.2f; whole image / ground prior: %.2f\n",
+              cv.seconds / ours.seconds, full.seconds / ours.seconds);
   if (!json.empty()) {
-    std::ofstream(json) << "{\"benchmark\": \"detector\", \"frames\": " << frames << ", \"ours_ms\": " << 1000 * ours_s / n
-                        << ", \"opencv_ms\": " << 1000 * theirs_s / n << ", \"ratio\": " << theirs_s / ours_s << "}\n";
+    std::ofstream(json) << "{\"benchmark\": \"detector\", \"frames\": " << frames << ", \"models\": \"" << classes
+                        << "\", \"ours_ms\": " << 1000 * ours.seconds / n << ", \"ours_whole_image_ms\": " << 1000 * full.seconds / n
+                        << ", \"opencv_ms\": " << 1000 * cv.seconds / n << ", \"ratio\": " << cv.seconds / ours.seconds
+                        << ", \"ours_ball_recall\": " << static_cast<double>(ours.found) / std::max(1, ours.must)
+                        << ", \"opencv_ball_recall\": " << static_cast<double>(cv.found) / std::max(1, cv.must) << "}\n";
   }
   return 0;
 }

@@ -37,6 +37,7 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
     if (std::find(m.voc_names.begin(), m.voc_names.end(), o.name) != m.voc_names.end()) gt.push_back(&o);
   }
   std::vector<int> match(gt.size(), -1);  // detection index per object
+  t.missed.clear();
   // Best IoU first: every (detection, object) pair above 0.5, sorted.
   std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
   for (std::size_t d = 0; d < dets.size(); ++d) {
@@ -61,7 +62,10 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
     ++t.must;
     auto& bucket = t.by_height[height_bucket(gt[k]->box.height)];
     ++bucket.first;
-    if (match[k] < 0) continue;
+    if (match[k] < 0) {
+      t.missed.push_back(gt[k]->box);
+      continue;
+    }
     ++t.found;
     ++bucket.second;
     const auto& det = dets[static_cast<std::size_t>(match[k])];

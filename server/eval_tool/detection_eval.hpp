@@ -31,6 +31,7 @@ struct Tally {
   double cascade_ms = 0, svm_ms = 0;
   std::vector<long> rejected_at;  // windows rejected per stage
   long windows = 0, cascade_accepted = 0, svm_rejected = 0;
+  std::vector<cv::Rect> missed;  // of the last image scored
 };
 
 // Adds one image's result for model `m` to `t`.

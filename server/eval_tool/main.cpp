@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   intrinsics.register_all(registry, "camera.");
   head.register_all(registry, "head.");
   cli::StandardOptions standard;
-  std::string command, dataset, models, classes, json, train, kernels = "linear,rbf,sigmoid,poly3";
+  std::string command, dataset, models, classes, json, misses, train, kernels = "linear,rbf,sigmoid,poly3";
   bool compare = false;
   std::uint32_t colour_images = 200;
   registry.add("colour.train_images", &colour_images, "colour: training images sampled for pixels");
@@ -113,6 +113,7 @@ int main(int argc, char** argv) {
       ("compare-svm", po::bool_switch(&compare), "also score the cascade alone, without its SVM stage, on the same frames")
       ("train", po::value(&train)->value_name("DIR"), "colour: the dataset to train the baseline on")
       ("kernels", po::value(&kernels)->default_value(kernels), "colour: SVM kernels to compare (linear, rbf, sigmoid, poly3)")
+      ("misses", po::value(&misses)->value_name("FILE"), "detection: write the objects not found (image, model, lux, box) as CSV")
       ("json", po::value(&json)->value_name("FILE"), "also write the figures as JSON");
   po::positional_options_description pos;
   pos.add("command", 1);
@@ -149,6 +150,11 @@ int main(int argc, char** argv) {
     std::vector<std::pair<std::string, bool>> variants{{"cascade+svm", true}};
     if (compare) variants.emplace_back("cascade", false);
     long n = 0;
+    std::ofstream miss_csv;
+    if (!misses.empty()) {
+      miss_csv.open(misses);
+      miss_csv << "image,model,lux,x,y,width,height\n";
+    }
     for (const auto& img : images) {
       const cv::Mat bgr = cv::imread(img.image_path, cv::IMREAD_COLOR);
       if (bgr.empty()) throw std::runtime_error(img.image_path + ": cannot read the image");
@@ -164,7 +170,14 @@ int main(int argc, char** argv) {
         for (std::size_t m = 0; m < detector.models().size(); ++m) {
           const auto& info = detector.models()[m].info;
           eval::score(info, img.objects, dets, stats[m], tally[{label, info.cls, lux}]);
-          eval::score(info, img.objects, dets, stats[m], tally[{label, info.cls, "all"}]);
+          eval::Tally& all = tally[{label, info.cls, "all"}];
+          eval::score(info, img.objects, dets, stats[m], all);
+          if (miss_csv.is_open() && svm) {
+            for (const auto& b : all.missed) {
+              miss_csv << img.image_path << "," << info.cls << "," << lux << "," << b.x << "," << b.y << "," << b.width << ","
+                       << b.height << "\n";
+            }
+          }
         }
       }
       if (++n % 50 == 0 || n == static_cast<long>(images.size())) std::fprintf(stderr, "evaluated %ld/%zu images\n", n, images.size());

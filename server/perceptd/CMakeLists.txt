@@ -1,8 +1,8 @@
 # perceptd: the perception service.
-add_library(percept_service STATIC config.cpp service.cpp)
+add_library(percept_service STATIC config.cpp service.cpp vision_stage.cpp)
 target_include_directories(percept_service PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(percept_service
-  PUBLIC percept_settings percept_time percept_link percept_capture percept_live_sim percept_camera
+  PUBLIC percept_settings percept_time percept_link percept_capture percept_live_sim percept_camera percept_detector percept_frame_text percept_proto
          Boost::boost Threads::Threads
   PRIVATE percept_logging percept_version spdlog::spdlog percept_warnings)
 

@@ -17,6 +17,7 @@ void Config::register_all(settings::Registry& r) {
   camera.register_all(r, "camera.");
   head.register_all(r, "head.");
   sim.register_all(r, "sim.");
+  vision.register_all(r);
 }
 
 }  // namespace percept::perceptd

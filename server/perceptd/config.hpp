@@ -8,6 +8,7 @@
 #include "camera/head_geometry.hpp"
 #include "link/link_config.hpp"
 #include "live/sim_robot.hpp"
+#include "perceptd/vision_stage.hpp"
 #include "settings/registry.hpp"
 
 namespace percept::perceptd {
@@ -24,6 +25,7 @@ struct Config {
   camera::Intrinsics camera;  // at 640x480; scaled to the capture size
   camera::HeadGeometry head;
   sim::SimRobotConfig sim;
+  VisionConfig vision;
 
   // Registers every field; the registry keeps pointers into this object.
   void register_all(settings::Registry& registry);

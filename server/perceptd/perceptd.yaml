@@ -150,3 +150,22 @@ sim:
     exposure_ms: 8
     # pass each image through JPEG at this quality (1..100); 0: off [non-negative integer, default 0]
     jpeg_quality: 0
+vision:
+  # run the detector on every camera frame [boolean, default true]
+  enabled: true
+  # model folder, one sub-folder per model (percept-train writes them) [string, default models]
+  models_dir: models
+  # comma-separated models to load from it [string, default ball,robot]
+  models: ball,robot
+  # our robots' marker colour: robots of it are teammates (yellow|blue) [string, default yellow]
+  team: yellow
+  # smallest window searched, pixels (below the cascade's: upsampled) [non-negative integer, default 10]
+  min_size_px: 10
+  # step between window sizes [number, default 1.15]
+  scale_factor: 1.15
+  # accepted windows a detection needs [non-negative integer, default 1]
+  min_neighbors: 1
+  # search each window size only where an object on the floor has that size [boolean, default true]
+  ground_prior: true
+  # box heights allowed off the ground prior (fraction) [number, default 0.35]
+  prior_tolerance: 0.35

@@ -6,6 +6,7 @@
 #include <functional>
 #include <thread>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>  // Boost 1.74 Asio uses std::exchange without including it
 
@@ -15,6 +16,7 @@
 #include "capture/frame_source.hpp"
 #include "link/link.hpp"
 #include "live/sim_robot.hpp"
+#include "perceptd/vision_stage.hpp"
 
 namespace percept::perceptd {
 
@@ -76,11 +78,19 @@ RunStats Service::run(double duration_s) {
   };
   if (sim_robot) sim_robot->camera().set_head_source(head_pose);
 
-  // The camera thread (the paper's vision thread; the pipeline stages will
-  // run here).
+  // The detector (throws naming a missing or wrong model file).
+  std::unique_ptr<VisionStage> vision;
+  if (source && config_.vision.enabled) vision = std::make_unique<VisionStage>(config_.vision, intrinsics, config_.head);
+
+  // The camera thread (the paper's vision thread): each frame through the
+  // detector into the latest outgoing frame.
   std::atomic<bool> capturing{source != nullptr};
   std::atomic<std::uint64_t> frames{0};
   std::atomic<double> fps{0};
+  std::mutex latest_mutex;
+  v1::Frame latest;
+  double detect_ms_sum = 0;
+  std::uint64_t detect_frames = 0;
   std::thread camera_thread;
   if (source) {
     camera_thread = std::thread([&] {
@@ -94,6 +104,16 @@ RunStats Service::run(double duration_s) {
         }
         ++frames;
         ++window_frames;
+        if (vision) {
+          const Micros t0 = monotonic_now_us();
+          v1::Frame out = vision->process(*f, head_pose());
+          out.set_robot_id(config_.robot_id);
+          const double ms = static_cast<double>(monotonic_now_us() - t0) / 1000.0;
+          const std::lock_guard lock(latest_mutex);
+          latest = std::move(out);
+          detect_ms_sum += ms;
+          ++detect_frames;
+        }
         if (sim_robot && firmware) {  // the scenario says where to look; the firmware moves the head there
           const auto [pan, tilt] = sim_robot->camera().scripted_head();
           firmware->set_head(pan, tilt);
@@ -111,6 +131,13 @@ RunStats Service::run(double duration_s) {
     if (!source) return "camera=none";
     std::string out = fmt::format("camera={} frames={} fps={:.1f}", source->describe(), frames.load(), fps.load());
     if (const auto h = head_pose()) out += fmt::format(" head_deg={:.1f},{:.1f}", h->first, h->second);
+    if (vision) {
+      const std::lock_guard lock(latest_mutex);
+      out += fmt::format(" detect_ms={:.1f} objects={}", detect_frames ? detect_ms_sum / static_cast<double>(detect_frames) : 0.0,
+                         describe_objects(latest));
+      detect_ms_sum = 0;
+      detect_frames = 0;
+    }
     return out;
   };
   const auto link_state = [&]() -> std::string {

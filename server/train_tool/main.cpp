@@ -4,13 +4,14 @@
 //   percept-train detector --dataset DIR --class robot --set train.voc_names=teammate,opponent --out DIR
 //   percept-train cascade  ...   (the boosted stages only)
 // Writes DIR/cascade.xml (OpenCV's format: cv::CascadeClassifier loads it),
-// DIR/svm.yml (the SVM last stage, trained on the cascade's false alarms in
-// the training images), DIR/team.yml (when the objects carry two or more
+// DIR/svm.yml.gz (the SVM last stage, trained on the cascade's false alarms
+// in the training images), DIR/team.yml.gz (when the objects carry two or more
 // team colours) and DIR/manifest.yaml (what the detector needs to know about
 // the model, and what data, which seed, which settings, per-stage
 // statistics, training time).
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -39,13 +40,15 @@ namespace {
 struct TrainSettings {
   std::string voc_names;  // empty: the class name
   std::uint32_t window_px = 20;
+  double window_aspect = 1;
   std::uint32_t stages = 15;
   double min_hit_rate = 0.995;
   double max_false_alarm = 0.5;
   std::uint32_t max_weak = 60;
   std::uint32_t max_features = 6000;
   std::uint32_t negatives_per_stage = 0;
-  std::uint32_t svm_negatives = 4000;
+  std::uint32_t svm_negatives = 2500;
+  std::uint32_t svm_positives = 1500;
   std::uint32_t min_box_px = 8;
   double margin = 0.15;
   double outside = 0;
@@ -57,14 +60,16 @@ struct TrainSettings {
 
   void register_all(settings::Registry& r) {
     r.add("train.voc_names", &voc_names, "comma-separated VOC classes that are this model's objects; empty: the class");
-    r.add("train.window_px", &window_px, "cascade window (square), pixels");
+    r.add("train.window_px", &window_px, "cascade window height, pixels");
+    r.add("train.window_aspect", &window_aspect, "cascade window width / height (goals are wide)");
     r.add("train.stages", &stages, "cascade stages (the paper: 15)");
     r.add("train.min_hit_rate", &min_hit_rate, "each stage keeps at least this share of the positives");
     r.add("train.max_false_alarm", &max_false_alarm, "each stage passes at most this share of its negatives");
     r.add("train.max_weak", &max_weak, "most stumps in a stage");
     r.add("train.max_features", &max_features, "random subset of the Haar features to choose from");
     r.add("train.negatives_per_stage", &negatives_per_stage, "hard negatives mined per stage; 0: twice the positives");
-    r.add("train.svm_negatives", &svm_negatives, "most cascade false alarms the SVM stage trains on");
+    r.add("train.svm_negatives", &svm_negatives, "most cascade false alarms (window groups) the SVM stage trains on");
+    r.add("train.svm_positives", &svm_positives, "most object crops the SVM stage trains on (fewer: a smaller model)");
     r.add("train.min_box_px", &min_box_px, "objects smaller than this (height) are not used");
     r.add("train.margin", &margin, "crop margin round an object's box, as a fraction of its size");
     r.add("train.outside", &outside, "share of a crop that may pass the image edge (objects the edge cuts); 0: whole objects only");
@@ -109,8 +114,9 @@ std::vector<cv::Mat> cascade_false_alarms(const vision::Cascade& c, const train:
   raw.outside = s.outside;
   for (std::size_t i = 0; i < ts.backgrounds.size(); ++i) {
     const cv::Mat colour = cv::imread(ts.image_paths[i], cv::IMREAD_COLOR);
-    for (const auto& w : vision::scan(c, ts.backgrounds[i].grey, raw)) {
-      if (vision::clear_of(w, ts.backgrounds[i].avoid)) negatives.push_back(colour(w).clone());
+    // As the detector does: neighbouring windows grouped, the SVM sees each group once.
+    for (const auto& w : vision::group_windows(vision::scan(c, ts.backgrounds[i].grey, raw), 1)) {
+      if (vision::clear_of(w, ts.backgrounds[i].avoid)) negatives.push_back(vision::crop_with_border(colour, w));
     }
     if ((i + 1) % 100 == 0) std::fprintf(stderr, "svm: scanned %zu/%zu images for false alarms\n", i + 1, ts.backgrounds.size());
   }
@@ -152,7 +158,8 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     train::GatherOptions g;
     g.voc_names = ts.voc_names.empty() ? std::vector<std::string>{cls} : split(ts.voc_names);
-    g.window = {static_cast<int>(ts.window_px), static_cast<int>(ts.window_px)};
+    if (ts.window_aspect < 0.25 || ts.window_aspect > 6) throw std::invalid_argument("train.window_aspect must be within 0.25..6");
+    g.window = {static_cast<int>(std::lround(ts.window_px * ts.window_aspect)), static_cast<int>(ts.window_px)};
     g.margin = ts.margin;
     g.outside = ts.outside;
     g.min_box_px = static_cast<int>(ts.min_box_px);
@@ -184,11 +191,15 @@ int main(int argc, char** argv) {
     if (command == "detector") {
       const auto negatives = cascade_false_alarms(c, set, ts);
       if (negatives.empty()) throw std::runtime_error("the cascade has no false alarms in the training images to train an SVM on");
-      std::fprintf(stderr, "svm: %zu positives, %zu negatives (the cascade's false alarms)\n", set.colour_positives.size(),
+      std::vector<cv::Mat> positives = set.colour_positives;
+      std::mt19937 rng(ts.seed);
+      std::shuffle(positives.begin(), positives.end(), rng);
+      if (positives.size() > ts.svm_positives) positives.resize(ts.svm_positives);
+      std::fprintf(stderr, "svm: %zu positives, %zu negatives (the cascade's false alarms)\n", positives.size(),
                    negatives.size());
       vision::SvmStage svm;
-      svm.train(set.colour_positives, negatives);
-      svm.save((fs::path(out) / "svm.yml").string());
+      svm.train(positives, negatives);
+      svm.save((fs::path(out) / "svm.yml.gz").string());
       svm_negatives = negatives.size();
       if (teams.size() >= 2) {
         std::vector<cv::Mat> windows;
@@ -200,7 +211,7 @@ int main(int argc, char** argv) {
         }
         vision::TeamClassifier team;
         team.train(windows, names);
-        team.save((fs::path(out) / "team.yml").string());
+        team.save((fs::path(out) / "team.yml.gz").string());
         std::fprintf(stderr, "team: %zu robots of %zu teams\n", windows.size(), teams.size());
       }
     }

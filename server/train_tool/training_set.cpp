@@ -47,7 +47,7 @@ TrainingSet gather(const std::string& dataset, const GatherOptions& o) {
       }
       if (obj.truncated && o.outside <= 0) continue;
       const auto sq = vision::object_crop(obj.box, {obj.box.x + obj.box.width / 2, obj.box.y + obj.box.height / 2}, o.margin,
-                                          grey.size(), o.outside);
+                                          grey.size(), o.outside, static_cast<double>(o.window.width) / o.window.height);
       if (!sq) continue;
       cv::Mat crop, flipped;
       cv::resize(vision::crop_with_border(grey, *sq), crop, o.window, 0, 0, cv::INTER_AREA);

@@ -39,7 +39,8 @@ if(TARGET percept-avrsim)
             "$<TARGET_FILE:percept-avrsim>")
   set_tests_properties(PerceptLinkTalksToTheFirmware PROPERTIES TIMEOUT 30 RUN_SERIAL TRUE)
   add_test(NAME PerceptdRunsTheSimulatedRobot
-    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/perceptd_sim_test.sh" "$<TARGET_FILE:perceptd>" "${PERCEPT_SANITIZE}")
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/perceptd_sim_test.sh" "$<TARGET_FILE:perceptd>"
+            "${PROJECT_SOURCE_DIR}/models" "${PERCEPT_SANITIZE}")
   set_tests_properties(PerceptdRunsTheSimulatedRobot PROPERTIES TIMEOUT 30 RUN_SERIAL TRUE)
 endif()
 

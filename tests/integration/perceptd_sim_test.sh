@@ -1,27 +1,34 @@
 #!/bin/sh
 # perceptd --sim: the whole simulated robot. For 3 s: camera frames at about
 # 30 per second, the link up with reports flowing, and the head following
-# the scenario through the firmware (its angle changes between status lines).
+# the scenario through the firmware (its angle changes between status lines),
+# and the shipped models finding the ball the scenario puts in front of the
+# robot, ahead and within a metre, in most status lines.
 # Under a sanitizer the renderer is several times slower: then frames must
 # only keep coming (the speed is the benchmark's business).
 set -eu
 perceptd="$1"
-sanitizer="${2:-}"
+models="$2"
+sanitizer="${3:-}"
 min_fps=25
 [ -n "$sanitizer" ] && min_fps=2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$perceptd" --sim --duration 3.5 --set log.status_interval_s=1 2> "$tmp/log"
+"$perceptd" --sim --duration 3.5 --set log.status_interval_s=1 --set vision.models_dir="$models" 2> "$tmp/log"
 grep -q "ready robot_id=0 camera=sim" "$tmp/log"
 awk -v min_fps="$min_fps" '/ status / {
        for (i = 1; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }
        n++; if (n >= 2) { if (v["fps"] < min_fps || v["fps"] > 35) bad = bad " fps=" v["fps"];
                           if (v["link"] != "up") bad = bad " link=" v["link"] }
-       heads[v["head_deg"]] = 1; reports = v["reports"] }
+       heads[v["head_deg"]] = 1; reports = v["reports"]
+       if (match($0, /ball@-?[0-9.]+deg\/[0-9]+cm/)) {
+         split(substr($0, RSTART + 5, RLENGTH - 7), b, "deg/")
+         if (b[1] > -45 && b[1] < 45 && b[2] > 10 && b[2] < 100) balls++ } }
      END { h = 0; for (k in heads) h++
            if (n < 3) bad = bad " only " n " status lines"
            if (reports < 120) bad = bad " reports=" reports
            if (h < 2) bad = bad " the head did not move"
+           if (balls < 2) bad = bad " the ball was seen in only " balls + 0 " status lines"
            if (bad != "") { print "perceptd --sim:" bad; exit 1 } }' "$tmp/log" || { cat "$tmp/log"; exit 1; }
 grep -q "stop reason=duration" "$tmp/log"
 echo "perceptd --sim test passed"

@@ -90,9 +90,9 @@ TEST(Detector, AMissingOrWrongModelFileIsNamed) {
   c.features[0].rects[1] = {cv::Rect(0, 0, 10, 20), 2};
   c.stages = {Stage{{Stump{0, 0.f, -1.f, 1.f}}, 0.f}};
   write_cascade_xml(c, (ball / "cascade.xml").string());
-  EXPECT_NE(load_error(dir.string()).find("ball/svm.yml"), std::string::npos) << load_error(dir.string());
-  std::ofstream(ball / "svm.yml") << "%YAML:1.0\n---\nnot: an svm\n";
-  EXPECT_NE(load_error(dir.string()).find("ball/svm.yml"), std::string::npos) << load_error(dir.string());
+  EXPECT_NE(load_error(dir.string()).find("ball/svm.yml.gz"), std::string::npos) << load_error(dir.string());
+  std::ofstream(ball / "svm.yml.gz") << "%YAML:1.0\n---\nnot: an svm\n";
+  EXPECT_NE(load_error(dir.string()).find("ball/svm.yml.gz"), std::string::npos) << load_error(dir.string());
   fs::remove_all(dir);
 }
 

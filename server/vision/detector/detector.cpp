@@ -3,12 +3,14 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <algorithm>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "vision/detector/ground_prior.hpp"
+#include "vision/haar/cascade_trainer.hpp"
 #include "vision/haar/cascade_xml.hpp"
 
 namespace percept::vision {
@@ -48,10 +50,10 @@ Detector Detector::load(const std::string& dir, const std::vector<std::string>& 
     ClassModel m;
     m.info = read_model_info((folder / "manifest.yaml").string());
     m.cascade = read_cascade_xml((folder / "cascade.xml").string());
-    m.svm.load((folder / "svm.yml").string());
-    if (fs::exists(folder / "team.yml")) {
+    m.svm.load((folder / "svm.yml.gz").string());
+    if (fs::exists(folder / "team.yml.gz")) {
       m.team.emplace();
-      m.team->load((folder / "team.yml").string());
+      m.team->load((folder / "team.yml.gz").string());
     }
     d.add(std::move(m));
   }
@@ -60,30 +62,22 @@ Detector Detector::load(const std::string& dir, const std::vector<std::string>& 
 
 namespace {
 
-// Merges overlapping accepted windows; a group's box is the mean of its
-// windows, its score the best.
-struct Group {
-  cv::Rect2d sum;
-  int count = 0;
-  double best = -1e9;
-};
-
-std::vector<Group> merge(const std::vector<cv::Rect>& kept, const std::vector<double>& scores) {
-  std::vector<int> labels;
-  const int n = cv::partition(kept, labels, [](const cv::Rect& a, const cv::Rect& b) {
-    return (a & b).area() > 0.3 * std::min(a.area(), b.area());
-  });
-  std::vector<Group> g(static_cast<std::size_t>(n));
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    Group& x = g[static_cast<std::size_t>(labels[i])];
-    x.sum.x += kept[i].x;
-    x.sum.y += kept[i].y;
-    x.sum.width += kept[i].width;
-    x.sum.height += kept[i].height;
-    ++x.count;
-    x.best = std::max(x.best, scores[i]);
+// Non-maximum suppression: best score first, dropping any window that
+// overlaps a kept one by IoU > 0.3 or lies mostly (60 %) inside it.
+std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, const std::vector<double>& scores) {
+  std::vector<std::size_t> order(boxes.size()), kept;
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] > scores[b]; });
+  for (const std::size_t i : order) {
+    bool clear = true;
+    for (const std::size_t k : kept) {
+      const double inter = (boxes[i] & boxes[k]).area();
+      const double uni = boxes[i].area() + boxes[k].area() - inter;
+      if (inter > 0.3 * uni || inter > 0.6 * std::min(boxes[i].area(), boxes[k].area())) clear = false;
+    }
+    if (clear) kept.push_back(i);
   }
-  return g;
+  return kept;
 }
 
 }  // namespace
@@ -114,10 +108,14 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     const auto t0 = std::chrono::steady_clock::now();
     const auto windows = scan(m.cascade, grey, so, &ms.scan);
     const auto t1 = std::chrono::steady_clock::now();
+    // Neighbouring windows are grouped first and the SVM looks once at each
+    // group (its mean window): a ball draws tens of neighbouring windows,
+    // and one look at their consensus costs a tenth of looking at each.
+    const std::vector<cv::Rect> groups = group_windows(windows, std::max(1, o.scan.min_neighbors));
     std::vector<cv::Rect> kept;
     std::vector<double> scores;
-    for (const auto& w : windows) {
-      const double d = o.svm_stage ? m.svm.decision(bgr(w)) : 1.0;
+    for (const auto& w : groups) {
+      const double d = o.svm_stage ? m.svm.decision(crop_with_border(bgr, w)) : 1.0;
       if (d > 0) {
         kept.push_back(w);
         scores.push_back(d);
@@ -125,12 +123,11 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     }
     ms.cascade_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
     ms.svm_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
-    ms.cascade_accepted = static_cast<long>(windows.size());
-    ms.svm_rejected = static_cast<long>(windows.size() - kept.size());
-    for (const auto& g : merge(kept, scores)) {
-      if (g.count < std::max(1, o.scan.min_neighbors)) continue;
-      const double n = g.count, f = 1.0 / (1.0 + m.info.margin);
-      const cv::Rect2d w(g.sum.x / n, g.sum.y / n, g.sum.width / n, g.sum.height / n);
+    ms.cascade_accepted = static_cast<long>(groups.size());
+    ms.svm_rejected = static_cast<long>(groups.size() - kept.size());
+    for (const std::size_t i : suppress_overlaps(kept, scores)) {
+      const double f = 1.0 / (1.0 + m.info.margin);
+      const cv::Rect2d w(kept[i]);
       const cv::Rect2d obj(w.x + w.width * (1 - f) / 2, w.y + w.height * (1 - f) / 2, w.width * f, w.height * f);
       Detection d;
       d.cls = m.info.cls;
@@ -139,8 +136,8 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
               image;
       if (d.box.empty()) continue;
       d.centroid = {d.box.x + d.box.width / 2.0, d.box.y + d.box.height / 2.0};
-      d.confidence = o.svm_stage ? SvmStage::confidence(g.best) : 0.5;
-      if (m.team) d.team = m.team->classify(bgr(cv::Rect(w) & image));
+      d.confidence = o.svm_stage ? SvmStage::confidence(scores[i]) : 0.5;
+      if (m.team) d.team = m.team->classify(crop_with_border(bgr, kept[i]));
       out.push_back(d);
     }
     if (stats) stats->push_back(std::move(ms));

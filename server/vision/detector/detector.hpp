@@ -1,11 +1,11 @@
 #pragma once
-// Detector: for each object model, its boosted cascade proposes windows and
-// its SVM stage keeps the real ones (seed 000, Fig. 7); overlapping
-// detections are merged; each carries a confidence in 0..1, and a robot its
-// team colour.
+// Detector: for each object model, its boosted cascade proposes windows,
+// overlapping windows are merged, and its SVM stage keeps the real ones
+// (seed 000, Fig. 7); each detection carries a confidence in 0..1, and a
+// robot its team colour.
 //
 // A model folder holds one sub-folder per model, as percept-train writes it:
-// cascade.xml, svm.yml, team.yml (robots only) and manifest.yaml (the class,
+// cascade.xml, svm.yml.gz, team.yml.gz (robots only) and manifest.yaml (the class,
 // the crop margin, the object's size for the ground prior, how far a window may
 // pass the image edge, the teams).
 //
@@ -55,8 +55,8 @@ struct Detection {
 struct ModelStats {
   std::string cls;
   ScanStats scan;  // windows, flat ones, rejections per stage
-  long cascade_accepted = 0;
-  long svm_rejected = 0;
+  long cascade_accepted = 0;  // groups of overlapping accepted windows
+  long svm_rejected = 0;      // of those groups
   double cascade_ms = 0, svm_ms = 0;
 };
 

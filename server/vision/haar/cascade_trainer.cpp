@@ -19,13 +19,15 @@ struct Sample {
 
 }  // namespace
 
-std::optional<cv::Rect> object_crop(const cv::Rect& box, cv::Point centre, double margin, cv::Size image, double outside) {
-  const int side = static_cast<int>(std::max(box.width, box.height) * (1 + margin));
-  const cv::Rect sq(centre.x - side / 2, centre.y - side / 2, side, side);
-  const int reach = static_cast<int>(outside * side);
-  const cv::Rect allowed(-reach, -reach, image.width + 2 * reach, image.height + 2 * reach);
-  if ((sq & allowed) != sq) return std::nullopt;
-  return sq;
+std::optional<cv::Rect> object_crop(const cv::Rect& box, cv::Point centre, double margin, cv::Size image, double outside,
+                                    double aspect) {
+  const int h = static_cast<int>(std::max(static_cast<double>(box.height), box.width / aspect) * (1 + margin));
+  const int w = static_cast<int>(h * aspect);
+  const cv::Rect crop(centre.x - w / 2, centre.y - h / 2, w, h);
+  const int rx = static_cast<int>(outside * w), ry = static_cast<int>(outside * h);
+  const cv::Rect allowed(-rx, -ry, image.width + 2 * rx, image.height + 2 * ry);
+  if ((crop & allowed) != crop) return std::nullopt;
+  return crop;
 }
 
 cv::Mat crop_with_border(const cv::Mat& image, const cv::Rect& r) {

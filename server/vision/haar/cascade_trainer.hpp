@@ -50,12 +50,13 @@ Cascade train_cascade(const std::vector<cv::Mat>& positives, const std::vector<B
                       const CascadeTrainOptions& options, std::vector<StageReport>* report = nullptr,
                       const std::function<void(const StageReport&)>& progress = {});
 
-// The square crop a positive is taken from: centred on `centre` (the box's
-// centre, or the object's centroid when known), `margin` (a fraction of the
-// box's longer side) larger than the box; nullopt if it passes the image
-// edge by more than `outside` of its side (an object cut by the edge).
+// The crop a positive is taken from: of the window's `aspect` (width /
+// height; 1 square), centred on `centre` (the box's centre, or the object's
+// centroid when known), the smallest that holds the box, `margin` (a
+// fraction) larger; nullopt if it passes the image edge by more than
+// `outside` of its size (an object cut by the edge).
 std::optional<cv::Rect> object_crop(const cv::Rect& box, cv::Point centre, double margin, cv::Size image,
-                                    double outside = 0);
+                                    double outside = 0, double aspect = 1);
 
 // The pixels of `r` in `image`, the image's border repeated where r passes
 // it (as the scan pads windows that pass the edge).

@@ -13,7 +13,7 @@ namespace {
 // pixel (0, 0) is original pixel `origin`; windows with scaled top rows
 // [y0, y1].
 void scan_band(const Cascade& c, const cv::Mat& band, double s, cv::Point origin, int y0, int y1, cv::Size original,
-               std::vector<cv::Rect>& hits, ScanStats* stats) {
+               bool pad_allowed, std::vector<cv::Rect>& hits, ScanStats* stats) {
   const IntegralImage ii(band);
   const int step = s > 2.0 ? 1 : 2;
   const cv::Size win(static_cast<int>(std::lround(c.window.width * s)), static_cast<int>(std::lround(c.window.height * s)));
@@ -33,8 +33,14 @@ void scan_band(const Cascade& c, const cv::Mat& band, double s, cv::Point origin
       if (passed == static_cast<int>(c.stages.size())) {
         const cv::Rect r(origin.x + static_cast<int>(std::lround(x * s)), origin.y + static_cast<int>(std::lround(y * s)),
                          win.width, win.height);
-        const cv::Rect inside = r & cv::Rect({0, 0}, original);
-        if (!inside.empty()) hits.push_back(inside);
+        // Inside-only scans clip the rounding overshoot; windows allowed
+        // past the edge are returned whole (the caller pads them).
+        if (!pad_allowed) {
+          const cv::Rect inside = r & cv::Rect({0, 0}, original);
+          if (!inside.empty()) hits.push_back(inside);
+        } else {
+          hits.push_back(r);
+        }
       }
     }
   }
@@ -86,11 +92,38 @@ std::vector<cv::Rect> scan(const Cascade& c, const cv::Mat& gray, const ScanOpti
       if (band_rows < c.window.height) continue;
       cv::resize(src->rowRange(rows), scaled, {sz.width, band_rows}, 0, 0, cv::INTER_LINEAR);
       scan_band(c, scaled, s, {-px, a}, static_cast<int>(std::floor((top - a) / s)),
-                static_cast<int>(std::ceil((last - a) / s)), gray.size(), hits, stats);
+                static_cast<int>(std::ceil((last - a) / s)), gray.size(), o.outside > 0, hits, stats);
     }
   }
   if (o.min_neighbors > 0) cv::groupRectangles(hits, o.min_neighbors, 0.2);
   return hits;
+}
+
+std::vector<cv::Rect> group_windows(const std::vector<cv::Rect>& windows, int min_count) {
+  std::vector<int> labels;
+  const int n = cv::partition(windows, labels, [](const cv::Rect& a, const cv::Rect& b) {
+    const double d = 0.2 * (std::min(a.width, b.width) + std::min(a.height, b.height)) * 0.5;
+    return std::abs(a.x - b.x) <= d && std::abs(a.y - b.y) <= d && std::abs(a.x + a.width - b.x - b.width) <= d &&
+           std::abs(a.y + a.height - b.y - b.height) <= d;
+  });
+  std::vector<cv::Rect2d> sum(static_cast<std::size_t>(n));
+  std::vector<int> count(static_cast<std::size_t>(n), 0);
+  for (std::size_t i = 0; i < windows.size(); ++i) {
+    const auto g = static_cast<std::size_t>(labels[i]);
+    sum[g].x += windows[i].x;
+    sum[g].y += windows[i].y;
+    sum[g].width += windows[i].width;
+    sum[g].height += windows[i].height;
+    ++count[g];
+  }
+  std::vector<cv::Rect> out;
+  for (std::size_t g = 0; g < sum.size(); ++g) {
+    if (count[g] < min_count) continue;
+    const double c = count[g];
+    out.emplace_back(static_cast<int>(std::lround(sum[g].x / c)), static_cast<int>(std::lround(sum[g].y / c)),
+                     static_cast<int>(std::lround(sum[g].width / c)), static_cast<int>(std::lround(sum[g].height / c)));
+  }
+  return out;
 }
 
 }  // namespace percept::vision

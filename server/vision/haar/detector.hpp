@@ -7,7 +7,8 @@
 // window) are searched on an upsampled image, and `rows`, when set, limits
 // each window size to bands of rows (the ground prior), so only those bands
 // are resized and scanned; `outside` lets windows reach past the image edge
-// (top rows then count from minus the reach).
+// (top rows then count from minus the reach; such windows are returned
+// unclipped: crop them with crop_with_border).
 
 #include <functional>
 #include <utility>
@@ -40,5 +41,10 @@ struct ScanStats {
 
 std::vector<cv::Rect> scan(const Cascade& cascade, const cv::Mat& gray, const ScanOptions& options,
                            ScanStats* stats = nullptr);
+
+// Groups neighbouring windows (cv::groupRectangles' rule, eps 0.2: corners
+// within a fifth of the mean size) and returns each group's mean window,
+// for groups of at least `min_count` windows.
+std::vector<cv::Rect> group_windows(const std::vector<cv::Rect>& windows, int min_count);
 
 }  // namespace percept::vision

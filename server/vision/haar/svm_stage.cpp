@@ -45,7 +45,10 @@ void SvmStage::train(const std::vector<cv::Mat>& pos, const std::vector<cv::Mat>
   svm_->setKernel(cv::ml::SVM::RBF);
   svm_->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 2000, 1e-5));
   const auto data = cv::ml::TrainData::create(x, cv::ml::ROW_SAMPLE, y);
-  svm_->trainAuto(data, 5);
+  // C and gamma by 3-fold cross-validation over a coarse grid: HOG blocks
+  // are L2-normalised, so squared distances between windows are of order
+  // 1..10 and gamma beyond 0.01..1 only under- or over-fits.
+  svm_->trainAuto(data, 3, cv::ml::ParamGrid(0.5, 100, 4), cv::ml::ParamGrid(0.01, 1.5, 3));
   // Which way is "object"? OpenCV's raw output sign depends on the label
   // order: make the positives' mean decision positive.
   cv::Mat out;

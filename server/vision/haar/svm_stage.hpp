@@ -22,7 +22,7 @@ cv::Mat window_features(const cv::Mat& bgr_window);  // 1 x 340, CV_32F
 
 class SvmStage {
  public:
-  // Trains with cross-validated C and gamma (cv::ml::SVM::trainAuto).
+  // Trains with C and gamma cross-validated over a coarse grid (cv::ml::SVM::trainAuto).
   void train(const std::vector<cv::Mat>& positive_windows, const std::vector<cv::Mat>& negative_windows);
   // Signed distance to the boundary, positive for the object.
   double decision(const cv::Mat& bgr_window) const;

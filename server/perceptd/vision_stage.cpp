@@ -1,0 +1,109 @@
+#include "perceptd/vision_stage.hpp"
+
+#include <chrono>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "frame_text/names.hpp"
+
+namespace percept::perceptd {
+
+void VisionConfig::register_all(settings::Registry& r) {
+  r.add("vision.enabled", &enabled, "run the detector on every camera frame");
+  r.add("vision.models_dir", &models_dir, "model folder, one sub-folder per model (percept-train writes them)");
+  r.add("vision.models", &models, "comma-separated models to load from it");
+  r.add_choice("vision.team", &team, {"yellow", "blue"}, "our robots' marker colour: robots of it are teammates");
+  r.add("vision.min_size_px", &min_size_px, "smallest window searched, pixels (below the cascade's: upsampled)");
+  r.add("vision.scale_factor", &scale_factor, "step between window sizes");
+  r.add("vision.min_neighbors", &min_neighbors, "accepted windows a detection needs");
+  r.add("vision.ground_prior", &ground_prior, "search each window size only where an object on the floor has that size");
+  r.add("vision.prior_tolerance", &prior_tolerance, "box heights allowed off the ground prior (fraction)");
+}
+
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string x; std::getline(ss, x, ',');) {
+    if (!x.empty()) out.push_back(x);
+  }
+  return out;
+}
+
+}  // namespace
+
+VisionStage::VisionStage(const VisionConfig& c, const camera::Intrinsics& k, const camera::HeadGeometry& head)
+    : config_(c), camera_(k), head_(head), detector_(vision::Detector::load(c.models_dir, split(c.models))) {
+  detector_.set_camera(camera_);
+  options_.scan.min_size = {static_cast<int>(c.min_size_px), static_cast<int>(c.min_size_px)};
+  options_.scan.scale_factor = c.scale_factor;
+  options_.scan.min_neighbors = static_cast<int>(c.min_neighbors);
+  options_.ground_prior = c.ground_prior;
+  options_.prior_tolerance = c.prior_tolerance;
+}
+
+v1::Frame VisionStage::process(const capture::CameraFrame& f, std::optional<std::pair<double, double>> head) const {
+  v1::Frame out;
+  out.set_frame_number(f.number);
+  out.set_t_capture_us(f.t_capture_us);
+  out.set_image_width_px(static_cast<std::uint32_t>(f.image.cols));
+  out.set_image_height_px(static_cast<std::uint32_t>(f.image.rows));
+  std::optional<Eigen::Isometry3d> pose;
+  if (head) {
+    out.mutable_head()->set_pan_deg(static_cast<float>(head->first));
+    out.mutable_head()->set_tilt_deg(static_cast<float>(head->second));
+    pose = head_.camera_in_robot(head->first, head->second);
+  }
+  std::vector<vision::ModelStats> stats;
+  const auto dets = detector_.detect(f.image, options_, pose ? &*pose : nullptr, &stats);
+  for (const auto& s : stats) {
+    auto* t = out.add_timings();
+    t->set_stage("detect_" + s.cls);
+    t->set_duration_us(static_cast<std::uint32_t>((s.cascade_ms + s.svm_ms) * 1000));
+  }
+  for (const auto& d : dets) {
+    auto* o = out.add_objects();
+    if (d.cls == "ball") {
+      o->set_kind(v1::BALL);
+    } else if (d.cls == "robot") {
+      o->set_kind(d.team == config_.team ? v1::TEAMMATE : v1::OPPONENT);
+    } else if (d.cls == "goal") {
+      o->set_kind(v1::GOAL);
+      o->set_id(d.team == config_.team ? 0 : 1);
+    } else {
+      o->set_kind(v1::OBSTACLE);
+    }
+    o->set_confidence(static_cast<float>(d.confidence));
+    o->mutable_box()->set_x_px(d.box.x);
+    o->mutable_box()->set_y_px(d.box.y);
+    o->mutable_box()->set_width_px(d.box.width);
+    o->mutable_box()->set_height_px(d.box.height);
+    o->mutable_centroid()->set_x_px(static_cast<float>(d.centroid.x));
+    o->mutable_centroid()->set_y_px(static_cast<float>(d.centroid.y));
+    o->set_visible_fraction(1.0f);
+    if (pose) {
+      const auto floor = camera::pixel_to_plane(camera_, *pose, {d.box.x + d.box.width / 2.0, d.box.y + d.box.height - 1.0});
+      if (floor) {
+        const auto polar = camera::polar_of(*floor);
+        o->set_bearing_deg(static_cast<float>(polar.bearing_deg));
+        o->set_range_cm(static_cast<float>(polar.range_cm));
+        o->set_bearing_source(v1::CAMERA);
+        o->set_range_source(v1::CAMERA);
+      }
+    }
+  }
+  return out;
+}
+
+std::string describe_objects(const v1::Frame& frame) {
+  std::string out;
+  for (const auto& o : frame.objects()) {
+    if (!out.empty()) out += ' ';
+    out += fmt::format("{}@{:.1f}deg/{:.0f}cm", frame_text::kind_name(o.kind()), o.bearing_deg(), o.range_cm());
+  }
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace percept::perceptd

@@ -1,0 +1,56 @@
+#pragma once
+// VisionStage: perceptd's detector on each camera frame. It loads the model
+// folder (vision.models_dir), runs the cascade + SVM detector with the
+// ground prior for the current head pose, and turns each detection into a
+// Frame object: kind (a robot is a teammate when its marker is our team's
+// colour), pixel box and centroid, confidence, and bearing and range from
+// the camera model: the floor point under the box's bottom centre (the
+// object's front contact), measured from the robot's mass centre. The
+// calibration issue replaces this with the paper's regression SVM.
+
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "camera/head_geometry.hpp"
+#include "capture/frame_source.hpp"
+#include "percept.pb.h"
+#include "settings/registry.hpp"
+#include "vision/detector/detector.hpp"
+
+namespace percept::perceptd {
+
+struct VisionConfig {
+  bool enabled = true;
+  std::string models_dir = "models";
+  std::string models = "ball,robot";
+  std::string team = "yellow";  // our marker colour
+  std::uint32_t min_size_px = 10;
+  double scale_factor = 1.15;
+  std::uint32_t min_neighbors = 1;
+  bool ground_prior = true;
+  double prior_tolerance = 0.35;
+
+  void register_all(settings::Registry& registry);
+};
+
+class VisionStage {
+ public:
+  // Throws std::runtime_error naming a missing or wrong model file.
+  VisionStage(const VisionConfig& config, const camera::Intrinsics& intrinsics, const camera::HeadGeometry& head);
+
+  // `head`: (pan, tilt) in degrees, when known.
+  v1::Frame process(const capture::CameraFrame& frame, std::optional<std::pair<double, double>> head) const;
+
+ private:
+  VisionConfig config_;
+  camera::CameraModel camera_;
+  camera::HeadGeometry head_;
+  vision::Detector detector_;
+  vision::DetectOptions options_;
+};
+
+// One line for the status log: "ball@-12.3deg/45cm teammate@..."
+std::string describe_objects(const v1::Frame& frame);
+
+}  // namespace percept::perceptd
