@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -11,6 +12,7 @@
 
 #include "vision/colour/blob_detector.hpp"
 #include "vision/colour/colour_training.hpp"
+#include "vision/dataset/sim_manifest.hpp"
 #include "vision/dataset/voc.hpp"
 
 namespace percept::eval {
@@ -65,17 +67,25 @@ void score(const std::vector<vision::VocObject>& truth, const std::vector<vision
 
 int run_colour(const std::string& train, const std::string& test, const std::vector<std::string>& kernels, int train_images,
                const std::string& json) {
-  const std::map<std::string, double> paper{{"linear", 77.6}, {"rbf", 84.6}, {"sigmoid", 78.5}, {"poly3", 64.2}};
+  const std::map<std::string, double> table5{{"linear", 77.6}, {"rbf", 84.6}, {"sigmoid", 78.5}, {"poly3", 64.2}};
+  const std::map<std::string, double> table4{{"570", 87.75}, {"660", 84.08}, {"780", 84.87},
+                                             {"800", 86.36}, {"920", 87.72}, {"970", 90.00}};
   const auto images = vision::read_voc(test);
+  const auto facts = vision::read_sim_manifest(test);
   std::vector<cv::Mat> frames;
+  std::vector<std::string> lux;
   for (const auto& img : images) {
     frames.push_back(cv::imread(img.image_path, cv::IMREAD_COLOR));
     if (frames.back().empty()) throw std::runtime_error(img.image_path + ": cannot read the image");
+    const auto f = facts.find(std::filesystem::path(img.image_path).filename().string());
+    lux.push_back(f == facts.end() ? "unknown" : f->second.lux);
   }
+  const auto rate = [](std::pair<long, long> p) {
+    return p.second ? 100.0 * static_cast<double>(p.first) / static_cast<double>(p.second) : 0.0;
+  };
   std::ostringstream js;
   js << "{\"train\": \"" << train << "\", \"dataset\": \"" << test << "\", \"kernels\": [";
-  std::printf("%-8s %8s %8s %8s %8s %8s %10s %9s %8s\n", "kernel", "samples", "ball", "robot", "goal", "overall",
-              "paper T5", "fp/frame", "ms/frame");
+  std::map<std::string, std::map<std::string, ColourTally>> all;  // kernel -> lux -> tally
   for (std::size_t k = 0; k < kernels.size(); ++k) {
     vision::ColourTrainOptions o;
     o.kernel = vision::parse_kernel(kernels[k]);
@@ -84,28 +94,46 @@ int run_colour(const std::string& train, const std::string& test, const std::vec
     int samples = 0;
     const auto classifier = vision::train_colour(train, o, &samples);
     const double train_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ColourTally t;
+    std::fprintf(stderr, "colour %s: trained on %d pixels in %.1f s\n", kernels[k].c_str(), samples, train_s);
+    auto& by_lux = all[kernels[k]];
     for (std::size_t i = 0; i < images.size(); ++i) {
       const auto t1 = std::chrono::steady_clock::now();
       const auto blobs = vision::detect_blobs(classifier, frames[i], {});
-      t.ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
-      score(images[i].objects, blobs, t);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+      for (const std::string& l : {lux[i], std::string("all")}) {
+        by_lux[l].ms += ms;
+        score(images[i].objects, blobs, by_lux[l]);
+      }
     }
-    const auto rate = [](std::pair<long, long> p) { return p.second ? 100.0 * static_cast<double>(p.first) / static_cast<double>(p.second) : 0.0; };
-    const double overall = rate({t.matched, t.must});
-    const double fpf = static_cast<double>(t.false_blobs) / static_cast<double>(std::max<long>(1, t.images));
-    const double ms = t.ms / static_cast<double>(std::max<long>(1, t.images));
-    std::printf("%-8s %8d %7.1f%% %7.1f%% %7.1f%% %7.1f%% %9.1f%% %9.2f %8.2f   (trained in %.1f s)\n", kernels[k].c_str(),
-                samples, rate(t.by_kind["ball"]), rate(t.by_kind["robot"]), rate(t.by_kind["goal"]), overall,
-                paper.count(kernels[k]) ? paper.at(kernels[k]) : 0.0, fpf, ms, train_s);
     js << (k ? ", " : "") << "{\"kernel\": \"" << kernels[k] << "\", \"samples\": " << samples
-       << ", \"ball\": " << rate(t.by_kind["ball"]) / 100 << ", \"robot\": " << rate(t.by_kind["robot"]) / 100
-       << ", \"goal\": " << rate(t.by_kind["goal"]) / 100 << ", \"classification_rate\": " << overall / 100
-       << ", \"paper_table5\": " << (paper.count(kernels[k]) ? paper.at(kernels[k]) / 100 : 0.0)
-       << ", \"false_blobs_per_frame\": " << fpf << ", \"ms_per_frame\": " << ms << ", \"training_seconds\": " << train_s << "}";
+       << ", \"training_seconds\": " << train_s << ", \"by_lux\": {";
+    bool first = true;
+    for (auto& [l, t] : by_lux) {
+      js << (first ? "" : ", ") << "\"" << l << "\": {\"classification_rate\": " << rate({t.matched, t.must}) / 100
+         << ", \"ball\": " << rate(t.by_kind["ball"]) / 100 << ", \"robot\": " << rate(t.by_kind["robot"]) / 100
+         << ", \"goal\": " << rate(t.by_kind["goal"]) / 100
+         << ", \"false_blobs_per_frame\": " << static_cast<double>(t.false_blobs) / static_cast<double>(std::max<long>(1, t.images))
+         << ", \"ms_per_frame\": " << t.ms / static_cast<double>(std::max<long>(1, t.images)) << "}";
+      first = false;
+    }
+    js << "}}";
   }
   js << "]}\n";
-  std::printf("(the paper's Table 5: linear 77.6, Gaussian (rbf) 84.6, sigmoid 78.5, 3rd-degree polynomial 64.2%%)\n");
+  std::printf("Kernels (the paper's Table 5 is at 800 lux):\n%-8s %9s %9s %9s %9s %9s %9s %9s %9s\n", "kernel", "800 lux",
+              "paper T5", "all lux", "ball", "robot", "goal", "fp/frame", "ms/frame");
+  for (const auto& k : kernels) {
+    auto& t = all[k]["all"];
+    std::printf("%-8s %8.1f%% %8.1f%% %8.1f%% %8.1f%% %8.1f%% %8.1f%% %9.2f %9.2f\n", k.c_str(),
+                rate({all[k]["800"].matched, all[k]["800"].must}), table5.count(k) ? table5.at(k) : 0.0,
+                rate({t.matched, t.must}), rate(t.by_kind["ball"]), rate(t.by_kind["robot"]), rate(t.by_kind["goal"]),
+                static_cast<double>(t.false_blobs) / static_cast<double>(std::max<long>(1, t.images)),
+                t.ms / static_cast<double>(std::max<long>(1, t.images)));
+  }
+  if (all.count("rbf")) {
+    std::printf("\nPer illumination, RBF kernel (the paper's Table 4, its colour-SVM system):\n%-6s %9s %9s\n", "lux", "ours",
+                "paper T4");
+    for (const auto& [l, p] : table4) std::printf("%-6s %8.1f%% %8.2f%%\n", l.c_str(), rate({all["rbf"][l].matched, all["rbf"][l].must}), p);
+  }
   if (!json.empty()) std::ofstream(json) << js.str();
   return 0;
 }

@@ -10,6 +10,9 @@ float Cascade::norm_factor(const IntegralImage& ii, cv::Point o) const {
   const double s = static_cast<double>(ii.sum(r));
   const double nf = area * ii.squared_sum(r) - s * s;
   if (nf <= 0) return 0;
+  // Most windows on a carpet are flat: reject them without the square root
+  // when clearly so (the exact test below is OpenCV's, in float).
+  if (nf < 99.0 * area * area) return 0;
   const float f = static_cast<float>(1.0 / std::sqrt(nf));
   return area * f < 1e-1 ? f : 0.0f;  // OpenCV: contrast above 10 grey levels, else rejected
 }
