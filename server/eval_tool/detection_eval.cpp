@@ -38,6 +38,8 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
   }
   std::vector<int> match(gt.size(), -1);  // detection index per object
   t.missed.clear();
+  t.false_alarm_boxes.clear();
+  t.wrong_team.clear();
   // Best IoU first: every (detection, object) pair above 0.5, sorted.
   std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
   for (std::size_t d = 0; d < dets.size(); ++d) {
@@ -55,11 +57,16 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
     match[k] = static_cast<int>(d);
   }
   for (std::size_t d = 0; d < dets.size(); ++d) {
-    if (dets[d].cls == m.cls && !det_used[d]) ++t.false_alarms;
+    if (dets[d].cls == m.cls && !det_used[d]) {
+      ++t.false_alarms;
+      t.false_alarm_boxes.push_back(dets[d].box);
+    }
   }
   for (std::size_t k = 0; k < gt.size(); ++k) {
     if (gt[k]->difficult) continue;
     ++t.must;
+    const bool top_in_view = gt[k]->box.y > 0;
+    t.must_top_in_view += top_in_view;
     auto& bucket = t.by_height[height_bucket(gt[k]->box.height)];
     ++bucket.first;
     if (match[k] < 0) {
@@ -69,7 +76,12 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
     ++t.found;
     ++bucket.second;
     const auto& det = dets[static_cast<std::size_t>(match[k])];
-    if (gt[k]->team.empty() || det.team == gt[k]->team) ++t.classified;
+    if (gt[k]->team.empty() || det.team == gt[k]->team) {
+      ++t.classified;
+      t.classified_top_in_view += top_in_view;
+    } else {
+      t.wrong_team.push_back(gt[k]->box);
+    }
   }
 }
 

@@ -13,7 +13,8 @@
 // correctly"): the share of the objects that must be found which are
 // detected with the right class, and, for robots, the right team colour
 // (teammate or opponent follows from the colour). For ball and goal it
-// equals the recall.
+// equals the recall. A robot cut by the image's top edge may show no marker
+// at all, so it is also given over the robots whose box top is in view.
 
 #include <map>
 #include <string>
@@ -27,11 +28,13 @@ namespace percept::eval {
 
 struct Tally {
   long images = 0, must = 0, found = 0, classified = 0, false_alarms = 0;
+  // Robots whose box top is inside the image (the marker can be seen).
+  long must_top_in_view = 0, classified_top_in_view = 0;
   std::map<int, std::pair<long, long>> by_height;  // height bucket (px, lower edge) -> (must, found)
   double cascade_ms = 0, svm_ms = 0;
   std::vector<long> rejected_at;  // windows rejected per stage
   long windows = 0, cascade_accepted = 0, svm_rejected = 0;
-  std::vector<cv::Rect> missed;  // of the last image scored
+  std::vector<cv::Rect> missed, false_alarm_boxes, wrong_team;  // of the last image scored
 };
 
 // Adds one image's result for model `m` to `t`.

@@ -42,20 +42,22 @@ bool operator<(const Row& a, const Row& b) {
 double ratio(long a, long b) { return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0; }
 
 void print(const std::map<Row, eval::Tally>& tally, std::ostream& js) {
-  std::printf("%-12s %-7s %6s %6s %6s %8s %9s %9s %8s %10s %8s\n", "stages", "model", "lux", "images", "must", "recall",
-              "classif.", "precision", "fp/frame", "cascade ms", "svm ms");
+  std::printf("%-12s %-7s %6s %6s %6s %8s %9s %9s %9s %8s %10s %8s\n", "stages", "model", "lux", "images", "must", "recall",
+              "classif.", "top seen", "precision", "fp/frame", "cascade ms", "svm ms");
   bool first = true;
   for (const auto& [key, t] : tally) {
     const double recall = ratio(t.found, t.must), cls = ratio(t.classified, t.must);
+    const double cls_top = ratio(t.classified_top_in_view, t.must_top_in_view);
     const double precision = t.found + t.false_alarms ? ratio(t.found, t.found + t.false_alarms) : 1.0;
     const double fpf = ratio(t.false_alarms, t.images);
     const double n = static_cast<double>(std::max<long>(1, t.images));
-    std::printf("%-12s %-7s %6s %6ld %6ld %7.2f%% %8.2f%% %8.2f%% %8.3f %10.2f %8.2f\n", key.label.c_str(),
-                key.model.c_str(), key.lux.c_str(), t.images, t.must, 100 * recall, 100 * cls, 100 * precision, fpf,
-                t.cascade_ms / n, t.svm_ms / n);
+    std::printf("%-12s %-7s %6s %6ld %6ld %7.2f%% %8.2f%% %8.2f%% %8.2f%% %8.3f %10.2f %8.2f\n", key.label.c_str(),
+                key.model.c_str(), key.lux.c_str(), t.images, t.must, 100 * recall, 100 * cls, 100 * cls_top, 100 * precision,
+                fpf, t.cascade_ms / n, t.svm_ms / n);
     js << (first ? "" : ",\n  ") << "{\"stages\": \"" << key.label << "\", \"model\": \"" << key.model << "\", \"lux\": \""
        << key.lux << "\", \"images\": " << t.images << ", \"must_find\": " << t.must << ", \"recall\": " << recall
-       << ", \"classification_rate\": " << cls << ", \"precision\": " << precision
+       << ", \"classification_rate\": " << cls << ", \"classification_rate_top_in_view\": " << cls_top
+       << ", \"precision\": " << precision
        << ", \"false_positives_per_frame\": " << fpf << ", \"cascade_ms_per_frame\": " << t.cascade_ms / n
        << ", \"svm_ms_per_frame\": " << t.svm_ms / n << ", \"windows_per_frame\": " << static_cast<double>(t.windows) / n
        << ", \"recall_by_height_px\": {";
@@ -113,7 +115,7 @@ int main(int argc, char** argv) {
       ("compare-svm", po::bool_switch(&compare), "also score the cascade alone, without its SVM stage, on the same frames")
       ("train", po::value(&train)->value_name("DIR"), "colour: the dataset to train the baseline on")
       ("kernels", po::value(&kernels)->default_value(kernels), "colour: SVM kernels to compare (linear, rbf, sigmoid, poly3)")
-      ("misses", po::value(&misses)->value_name("FILE"), "detection: write the objects not found (image, model, lux, box) as CSV")
+      ("errors", po::value(&misses)->value_name("FILE"), "detection: write each missed object, false alarm and robot of the wrong team (image, model, lux, box) as CSV")
       ("json", po::value(&json)->value_name("FILE"), "also write the figures as JSON");
   po::positional_options_description pos;
   pos.add("command", 1);
@@ -153,7 +155,7 @@ int main(int argc, char** argv) {
     std::ofstream miss_csv;
     if (!misses.empty()) {
       miss_csv.open(misses);
-      miss_csv << "image,model,lux,x,y,width,height\n";
+      miss_csv << "image,model,lux,error,x,y,width,height\n";
     }
     for (const auto& img : images) {
       const cv::Mat bgr = cv::imread(img.image_path, cv::IMREAD_COLOR);
@@ -173,9 +175,11 @@ int main(int argc, char** argv) {
           eval::Tally& all = tally[{label, info.cls, "all"}];
           eval::score(info, img.objects, dets, stats[m], all);
           if (miss_csv.is_open() && svm) {
-            for (const auto& b : all.missed) {
-              miss_csv << img.image_path << "," << info.cls << "," << lux << "," << b.x << "," << b.y << "," << b.width << ","
-                       << b.height << "\n";
+            for (const auto* list : {&all.missed, &all.false_alarm_boxes, &all.wrong_team}) {
+              for (const auto& b : *list) {
+                miss_csv << img.image_path << "," << info.cls << "," << lux << "," << (list == &all.missed ? "miss" : list == &all.wrong_team ? "wrong_team" : "false_alarm")
+                         << "," << b.x << "," << b.y << "," << b.width << "," << b.height << "\n";
+              }
             }
           }
         }

@@ -3,6 +3,7 @@
 //   percept-train detector --dataset DIR --class ball --out DIR [--set train.stages=15 ...]
 //   percept-train detector --dataset DIR --class robot --set train.voc_names=teammate,opponent --out DIR
 //   percept-train cascade  ...   (the boosted stages only)
+//   percept-train svm      ...   (the SVM stage and team classifier again, on the cascade already in --out)
 // Writes DIR/cascade.xml (OpenCV's format: cv::CascadeClassifier loads it),
 // DIR/svm.yml.gz (the SVM last stage, trained on the cascade's false alarms
 // in the training images), DIR/team.yml.gz (when the objects carry two or more
@@ -41,6 +42,8 @@ struct TrainSettings {
   std::string voc_names;  // empty: the class name
   std::uint32_t window_px = 20;
   double window_aspect = 1;
+  std::string channel = "grey";
+  std::string shape = "box";
   std::uint32_t stages = 15;
   double min_hit_rate = 0.995;
   double max_false_alarm = 0.5;
@@ -48,7 +51,8 @@ struct TrainSettings {
   std::uint32_t max_features = 6000;
   std::uint32_t negatives_per_stage = 0;
   std::uint32_t svm_negatives = 2500;
-  std::uint32_t svm_positives = 1500;
+  std::uint32_t svm_positives = 2000;
+  double svm_min_hit_rate = 0.99;
   std::uint32_t min_box_px = 8;
   double margin = 0.15;
   double outside = 0;
@@ -61,6 +65,8 @@ struct TrainSettings {
   void register_all(settings::Registry& r) {
     r.add("train.voc_names", &voc_names, "comma-separated VOC classes that are this model's objects; empty: the class");
     r.add("train.window_px", &window_px, "cascade window height, pixels");
+    r.add_choice("train.channel", &channel, {"grey", "y", "cr", "cb"}, "image channel the cascade works on (the ball: cr)");
+    r.add_choice("train.shape", &shape, {"box", "sphere"}, "the object's shape for the ground prior (the ball: sphere)");
     r.add("train.window_aspect", &window_aspect, "cascade window width / height (goals are wide)");
     r.add("train.stages", &stages, "cascade stages (the paper: 15)");
     r.add("train.min_hit_rate", &min_hit_rate, "each stage keeps at least this share of the positives");
@@ -70,11 +76,12 @@ struct TrainSettings {
     r.add("train.negatives_per_stage", &negatives_per_stage, "hard negatives mined per stage; 0: twice the positives");
     r.add("train.svm_negatives", &svm_negatives, "most cascade false alarms (window groups) the SVM stage trains on");
     r.add("train.svm_positives", &svm_positives, "most object crops the SVM stage trains on (fewer: a smaller model)");
+    r.add("train.svm_min_hit_rate", &svm_min_hit_rate, "the SVM stage's threshold keeps this share of held-out objects");
     r.add("train.min_box_px", &min_box_px, "objects smaller than this (height) are not used");
     r.add("train.margin", &margin, "crop margin round an object's box, as a fraction of its size");
     r.add("train.outside", &outside, "share of a crop that may pass the image edge (objects the edge cuts); 0: whole objects only");
     r.add("train.object_size_cm", &object_size_cm,
-          "the object's size (a square side profile) for the ground prior; 0: estimated from the head poses in manifest.jsonl");
+          "the object's size (train.shape) for the ground prior; 0: estimated from the head poses in manifest.jsonl");
     r.add("train.seed", &seed, "seed of feature sampling and negative mining");
     r.add("train.threads", &threads, "threads");
     intrinsics.register_all(r, "camera.");
@@ -104,26 +111,48 @@ void print_stage(const vision::StageReport& s) {
                s.background_acceptance, s.seconds);
 }
 
-// The SVM stage's negatives: the cascade's false alarms in the training
-// images (windows clear of every object of the class).
-std::vector<cv::Mat> cascade_false_alarms(const vision::Cascade& c, const train::TrainingSet& ts, const TrainSettings& s) {
-  std::vector<cv::Mat> negatives;
+// The windows the SVM stage is trained on, as the detector will show it
+// them: the cascade's accepted windows in the training images, grouped as
+// the detector groups them. A group whose object box (the window less its
+// margin) overlaps an object of the class by IoU >= 0.5 is a positive (with
+// its mirror image); one clear of every object is a negative (a false alarm).
+struct CascadeWindows {
+  std::vector<cv::Mat> hits, false_alarms;
+};
+
+CascadeWindows cascade_windows(const vision::Cascade& c, const train::TrainingSet& ts, const TrainSettings& s) {
+  CascadeWindows out;
   vision::ScanOptions raw;
   raw.min_size = {static_cast<int>(s.min_box_px), static_cast<int>(s.min_box_px)};
   raw.min_neighbors = 0;
   raw.outside = s.outside;
+  const double f = 1.0 / (1.0 + s.margin);
   for (std::size_t i = 0; i < ts.backgrounds.size(); ++i) {
     const cv::Mat colour = cv::imread(ts.image_paths[i], cv::IMREAD_COLOR);
-    // As the detector does: neighbouring windows grouped, the SVM sees each group once.
+    const cv::Rect image({0, 0}, colour.size());
     for (const auto& w : vision::group_windows(vision::scan(c, ts.backgrounds[i].grey, raw), 1)) {
-      if (vision::clear_of(w, ts.backgrounds[i].avoid)) negatives.push_back(vision::crop_with_border(colour, w));
+      const cv::Rect box = cv::Rect(static_cast<int>(w.x + w.width * (1 - f) / 2), static_cast<int>(w.y + w.height * (1 - f) / 2),
+                                    static_cast<int>(w.width * f), static_cast<int>(w.height * f)) & image;
+      bool hit = false;
+      for (const auto& a : ts.backgrounds[i].avoid) {
+        const double inter = (box & a).area();
+        hit = hit || inter >= 0.5 * (box.area() + a.area() - inter);
+      }
+      if (hit) {
+        cv::Mat crop = vision::crop_with_border(colour, w), mirrored;
+        cv::flip(crop, mirrored, 1);
+        out.hits.push_back(crop);
+        out.hits.push_back(mirrored);
+      } else if (vision::clear_of(w, ts.backgrounds[i].avoid)) {
+        out.false_alarms.push_back(vision::crop_with_border(colour, w));
+      }
     }
-    if ((i + 1) % 100 == 0) std::fprintf(stderr, "svm: scanned %zu/%zu images for false alarms\n", i + 1, ts.backgrounds.size());
+    if ((i + 1) % 100 == 0) std::fprintf(stderr, "svm: scanned %zu/%zu images\n", i + 1, ts.backgrounds.size());
   }
   std::mt19937 rng(s.seed);
-  std::shuffle(negatives.begin(), negatives.end(), rng);
-  if (negatives.size() > s.svm_negatives) negatives.resize(s.svm_negatives);
-  return negatives;
+  std::shuffle(out.false_alarms.begin(), out.false_alarms.end(), rng);
+  if (out.false_alarms.size() > s.svm_negatives) out.false_alarms.resize(s.svm_negatives);
+  return out;
 }
 
 }  // namespace
@@ -136,7 +165,7 @@ int main(int argc, char** argv) {
   std::string command, dataset, cls, out;
   po::options_description desc("Options");
   cli::add_standard_options(desc, standard);
-  desc.add_options()("command", po::value(&command), "detector | cascade")
+  desc.add_options()("command", po::value(&command), "detector | cascade | svm (the last stage again, on the cascade in --out)")
       ("dataset", po::value(&dataset)->value_name("DIR"), "PASCAL VOC dataset")
       ("class", po::value(&cls)->value_name("NAME"), "what the model finds (ball, robot, goal); also the VOC class unless train.voc_names")
       ("out,o", po::value(&out)->value_name("DIR"), "model folder to write");
@@ -145,13 +174,13 @@ int main(int argc, char** argv) {
   po::variables_map vm;
   if (auto code = cli::parse(argc, argv, "percept-train",
                              "Trains detector models from a PASCAL VOC dataset.\n"
-                             "Usage: percept-train detector|cascade --dataset DIR --class NAME --out DIR",
+                             "Usage: percept-train detector|cascade|svm --dataset DIR --class NAME --out DIR",
                              desc, standard, registry, vm, &pos)) {
     return *code;
   }
   try {
-    if (command != "cascade" && command != "detector") {
-      throw std::invalid_argument("unknown command '" + command + "' (detector | cascade)");
+    if (command != "cascade" && command != "detector" && command != "svm") {
+      throw std::invalid_argument("unknown command '" + command + "' (detector | cascade | svm)");
     }
     if (dataset.empty() || cls.empty() || out.empty()) throw std::invalid_argument("--dataset, --class and --out are required");
     if (ts.outside < 0 || ts.outside > 0.9) throw std::invalid_argument("train.outside must be within 0..0.9");
@@ -163,6 +192,8 @@ int main(int argc, char** argv) {
     g.margin = ts.margin;
     g.outside = ts.outside;
     g.min_box_px = static_cast<int>(ts.min_box_px);
+    g.channel = vision::parse_channel(ts.channel);
+    g.shape = vision::parse_shape(ts.shape);
     g.intrinsics = ts.intrinsics;
     g.head = ts.head;
     const train::TrainingSet set = train::gather(dataset, g);
@@ -182,23 +213,42 @@ int main(int argc, char** argv) {
     o.negatives_per_stage = static_cast<int>(ts.negatives_per_stage);
     o.seed = ts.seed;
     std::vector<vision::StageReport> report;
-    const vision::Cascade c = vision::train_cascade(set.positives, set.backgrounds, o, &report, print_stage);
+    // svm: the cascade in --out stays; its stage statistics are kept from the manifest.
+    std::string kept_stages;
+    if (command == "svm") {
+      std::ifstream old(fs::path(out) / "manifest.yaml");
+      bool in = false;
+      for (std::string line; std::getline(old, line);) {
+        if (line == "stages:") in = true;
+        else if (in && line.rfind("  - ", 0) == 0) kept_stages += line + "\n";
+        else in = false;
+      }
+    }
+    const vision::Cascade c = command == "svm" ? vision::read_cascade_xml((fs::path(out) / "cascade.xml").string())
+                                               : vision::train_cascade(set.positives, set.backgrounds, o, &report, print_stage);
     fs::create_directories(out);
-    vision::write_cascade_xml(c, (fs::path(out) / "cascade.xml").string());
+    if (command != "svm") vision::write_cascade_xml(c, (fs::path(out) / "cascade.xml").string());
     std::size_t svm_negatives = 0;
+    vision::SvmStage::Report sr;
     std::set<std::string> teams(set.teams.begin(), set.teams.end());
     teams.erase("");
-    if (command == "detector") {
-      const auto negatives = cascade_false_alarms(c, set, ts);
+    if (command != "cascade") {
+      auto cw = cascade_windows(c, set, ts);
+      const auto& negatives = cw.false_alarms;
       if (negatives.empty()) throw std::runtime_error("the cascade has no false alarms in the training images to train an SVM on");
-      std::vector<cv::Mat> positives = set.colour_positives;
+      // Positives: the cascade's own windows on objects, and the object crops
+      // (objects the cascade missed in training still teach the SVM).
+      std::vector<cv::Mat> positives = cw.hits;
+      positives.insert(positives.end(), set.colour_positives.begin(), set.colour_positives.end());
       std::mt19937 rng(ts.seed);
       std::shuffle(positives.begin(), positives.end(), rng);
       if (positives.size() > ts.svm_positives) positives.resize(ts.svm_positives);
-      std::fprintf(stderr, "svm: %zu positives, %zu negatives (the cascade's false alarms)\n", positives.size(),
-                   negatives.size());
+      std::fprintf(stderr, "svm: %zu positives (of %zu cascade windows on objects and %zu object crops), %zu negatives "
+                   "(the cascade's false alarms)\n", positives.size(), cw.hits.size(), set.colour_positives.size(), negatives.size());
       vision::SvmStage svm;
-      svm.train(positives, negatives);
+      sr = svm.train(positives, negatives, ts.svm_min_hit_rate);
+      std::fprintf(stderr, "svm: held out: hit rate %.4f, false alarms %.3f at threshold %.3f\n", sr.held_out_hit_rate,
+                   sr.held_out_false_alarm, sr.threshold);
       svm.save((fs::path(out) / "svm.yml.gz").string());
       svm_negatives = negatives.size();
       if (teams.size() >= 2) {
@@ -219,21 +269,23 @@ int main(int argc, char** argv) {
     std::ofstream m(fs::path(out) / "manifest.yaml");
     m << "# percept-train " << kVersion << "\nclass: " << cls << "\nvoc_names: [";
     for (std::size_t i = 0; i < g.voc_names.size(); ++i) m << (i ? ", " : "") << g.voc_names[i];
-    m << "]\nmargin: " << ts.margin << "\nobject_size_cm: " << height_cm << "\noutside: " << ts.outside << "\nteams: [";
+    m << "]\nmargin: " << ts.margin << "\nobject_size_cm: " << height_cm << "\noutside: " << ts.outside << "\nchannel: " << ts.channel << "\nshape: " << ts.shape << "\nteams: [";
     bool first = true;
     for (const auto& t : teams) {
       m << (first ? "" : ", ") << t;
       first = false;
     }
-    m << "]\nmodel: " << (command == "detector" ? "cascade+svm" : "cascade") << "\ndataset: " << dataset
+    m << "]\nmodel: " << (command == "cascade" ? "cascade" : "cascade+svm") << "\ndataset: " << dataset
       << "\nimages: " << set.images << "\npositives: " << set.positives.size() << "\ntraining_seconds: " << seconds
       << "\nstages_trained: " << c.stages.size() << "\nfeatures_used: " << c.features.size()
-      << "\nsvm_negatives: " << svm_negatives << "\nsettings:\n";
+      << "\nsvm_negatives: " << svm_negatives << "\nsvm_threshold: " << sr.threshold
+      << "\nsvm_held_out_hit_rate: " << sr.held_out_hit_rate << "\nsvm_held_out_false_alarm: " << sr.held_out_false_alarm
+      << "\nsettings:\n";
     std::istringstream yaml(registry.to_yaml());
     for (std::string line; std::getline(yaml, line);) {
       if (line.find('#') == std::string::npos) m << "  " << line << "\n";
     }
-    m << "stages:\n";
+    m << "stages:\n" << kept_stages;
     for (const auto& s : report) {
       m << "  - {stage: " << s.stage << ", positives: " << s.positives << ", negatives: " << s.negatives
         << ", stumps: " << s.stats.stumps << ", hit_rate: " << s.stats.hit_rate << ", false_alarm: " << s.stats.false_alarm

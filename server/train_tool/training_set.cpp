@@ -30,8 +30,7 @@ TrainingSet gather(const std::string& dataset, const GatherOptions& o) {
   for (const auto& img : images) {
     const cv::Mat colour = cv::imread(img.image_path, cv::IMREAD_COLOR);
     if (colour.empty()) throw std::runtime_error(img.image_path + ": cannot read the image");
-    cv::Mat grey;
-    cv::cvtColor(colour, grey, cv::COLOR_BGR2GRAY);
+    const cv::Mat grey = vision::channel_of(colour, o.channel);
     std::optional<Eigen::Isometry3d> pose;
     const auto f = facts.find(std::filesystem::path(img.image_path).filename().string());
     if (f != facts.end() && f->second.tilt_deg && colour.cols == o.intrinsics.width_px) {
@@ -43,7 +42,7 @@ TrainingSet gather(const std::string& dataset, const GatherOptions& o) {
       bg.avoid.push_back(obj.box);
       if (obj.difficult || obj.box.height < o.min_box_px) continue;
       if (pose && !obj.truncated) {
-        if (const auto h = vision::GroundPrior::profile_size(cam, *pose, obj.box)) ts.sizes_cm.push_back(*h);
+        if (const auto h = vision::GroundPrior::fit_size(o.shape, cam, *pose, obj.box)) ts.sizes_cm.push_back(*h);
       }
       if (obj.truncated && o.outside <= 0) continue;
       const auto sq = vision::object_crop(obj.box, {obj.box.x + obj.box.width / 2, obj.box.y + obj.box.height / 2}, o.margin,

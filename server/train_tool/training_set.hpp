@@ -12,6 +12,8 @@
 
 #include "camera/camera_model.hpp"
 #include "camera/head_geometry.hpp"
+#include "vision/detector/channel.hpp"
+#include "vision/detector/ground_prior.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 
 namespace percept::train {
@@ -22,17 +24,19 @@ struct GatherOptions {
   double margin = 0.15;
   double outside = 0;  // share of a crop that may pass the image edge
   int min_box_px = 8;
+  vision::Channel channel = vision::Channel::kGrey;  // what the cascade is trained on
+  vision::Shape shape = vision::Shape::kBox;         // for the ground prior's size
   camera::Intrinsics intrinsics;
   camera::HeadGeometry head;
 };
 
 struct TrainingSet {
-  std::vector<cv::Mat> positives;         // grey, window-sized, and their mirror images
+  std::vector<cv::Mat> positives;         // the channel, window-sized, and their mirror images
   std::vector<cv::Mat> colour_positives;  // colour crops, likewise
   std::vector<std::string> teams;         // per colour positive ("" without a team)
   std::vector<vision::Background> backgrounds;
   std::vector<std::string> image_paths;   // per background
-  std::vector<double> sizes_cm;           // GroundPrior profile size per whole object with a known head pose
+  std::vector<double> sizes_cm;           // GroundPrior size per whole object with a known head pose
   std::size_t images = 0;
 };
 

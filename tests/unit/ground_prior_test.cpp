@@ -16,9 +16,9 @@ const sim::ObjectTruth* ball_of(const sim::RenderedFrame& f) {
   return nullptr;
 }
 
-// The profile size estimated from one rendered ball predicts the box
-// height of the ball at other tilts, distances and bearings from the row its
-// box ends on.
+// The sphere fitted to one rendered ball's box has the ball's diameter, and
+// predicts the box height of the ball at other tilts, distances and
+// bearings from the row its box ends on, to 5 %.
 TEST(GroundPrior, PredictsTheRenderedBallsHeightAtItsRow) {
   const camera::Intrinsics k;
   sim::RenderOptions clean;
@@ -36,32 +36,46 @@ TEST(GroundPrior, PredictsTheRenderedBallsHeightAtItsRow) {
   };
   const auto one = render_ball(35, 75, 0);
   ASSERT_TRUE(one);
-  const auto size = GroundPrior::profile_size(cam, r.head().camera_in_robot(0, 35), *one);
+  const auto size = GroundPrior::fit_size(Shape::kSphere, cam, r.head().camera_in_robot(0, 35), *one);
   ASSERT_TRUE(size);
-  EXPECT_NEAR(*size, 2 * sim::FieldSpec{}.ball_radius_cm, 1.5);  // a sphere's profile is a little smaller than its cube's
+  EXPECT_NEAR(*size, 2 * sim::FieldSpec{}.ball_radius_cm, 0.3);  // the ball's diameter
   int checked = 0;
   for (double tilt : {20.0, 35.0, 50.0}) {
     const auto pose = r.head().camera_in_robot(0, tilt);
-    const GroundPrior prior(cam, pose, *size);
+    const GroundPrior prior(cam, pose, {Shape::kSphere, *size});
     for (double dist = 25; dist <= 150; dist += 12.5) {
       for (double side : {-15.0, 0.0, 15.0}) {
         const auto b = render_ball(tilt, dist, side);
         if (!b) continue;
         const auto range = prior.height_range(b->y + b->height - 1);
         ASSERT_TRUE(range) << "tilt " << tilt << " dist " << dist;
-        EXPECT_GE(b->height, range->first * 0.88 - 1) << "tilt " << tilt << " dist " << dist << " side " << side;
-        EXPECT_LE(b->height, range->second * 1.12 + 1) << "tilt " << tilt << " dist " << dist << " side " << side;
+        EXPECT_GE(b->height, range->first * 0.95 - 1) << "tilt " << tilt << " dist " << dist << " side " << side;
+        EXPECT_LE(b->height, range->second * 1.05 + 1) << "tilt " << tilt << " dist " << dist << " side " << side;
         ++checked;
       }
     }
   }
   EXPECT_GT(checked, 30);
+  // Box profiles fitted to the smallest and largest box the prior predicts
+  // at a row (over the columns) bracket the size it was made with.
+  const auto pose = r.head().camera_in_robot(0, 40);
+  const GroundPrior boxes(cam, pose, {Shape::kBox, 15});
+  const auto h = boxes.height_range(400);
+  ASSERT_TRUE(h);
+  const auto fit = [&](double height) {
+    const int px = static_cast<int>(std::lround(height));
+    return GroundPrior::fit_size(Shape::kBox, cam, pose, cv::Rect(300, 401 - px, 40, px));
+  };
+  const auto small = fit(h->first), large = fit(h->second);
+  ASSERT_TRUE(small && large);
+  EXPECT_LE(*small, 15 * 1.02);
+  EXPECT_GE(*large, 15 * 0.98);
 }
 
 TEST(GroundPrior, NoObjectsAboveTheHorizonAndBandsOnlyWhereTheSizeFits) {
   const camera::CameraModel cam;
   const camera::HeadGeometry head;
-  const GroundPrior prior(cam, head.camera_in_robot(0, 15), 4.3);
+  const GroundPrior prior(cam, head.camera_in_robot(0, 15), {Shape::kBox, 4.3});
   EXPECT_FALSE(prior.height_range(0));  // the top row looks above the horizon at 15 degrees down
   const auto near = prior.height_range(470);
   const auto far = prior.height_range(260);

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <algorithm>
 #include <stdexcept>
 
@@ -30,8 +31,10 @@ ModelInfo read_model_info(const std::string& path) {
     m.cls = y["class"].as<std::string>();
     if (y["margin"]) m.margin = y["margin"].as<double>();
     if (y["object_size_cm"]) m.object_size_cm = y["object_size_cm"].as<double>();
+    if (y["shape"]) m.shape = parse_shape(y["shape"].as<std::string>());
     if (y["outside"]) m.outside = y["outside"].as<double>();
     m.voc_names = y["voc_names"] ? y["voc_names"].as<std::vector<std::string>>() : std::vector<std::string>{m.cls};
+    if (y["channel"]) m.channel = parse_channel(y["channel"].as<std::string>());
     if (y["teams"]) m.teams = y["teams"].as<std::vector<std::string>>();
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": not a model manifest (" + e.what() + ")");
@@ -84,8 +87,7 @@ std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, c
 
 std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions& o, const Eigen::Isometry3d* pose,
                                         std::vector<ModelStats>* stats) const {
-  cv::Mat grey;
-  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  std::map<Channel, cv::Mat> channels;  // each converted once per frame
   const cv::Rect image({0, 0}, bgr.size());
   std::vector<Detection> out;
   if (stats) stats->clear();
@@ -97,7 +99,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     if (o.ground_prior && pose && m.info.object_size_cm > 0) {
       prior.emplace(camera_.intrinsics().width_px == bgr.cols ? camera_
                                                                : camera::CameraModel(camera_.intrinsics().resized(bgr.cols, bgr.rows)),
-                    *pose, m.info.object_size_cm);
+                    *pose, Profile{m.info.shape, m.info.object_size_cm});
       const double margin = m.info.margin, tol = o.prior_tolerance, outside = m.info.outside;
       so.rows = [&prior, margin, tol, outside](double window_px) {
         return prior->window_rows(window_px, window_px / (1 + margin), tol, static_cast<int>(std::lround(outside * window_px)));
@@ -106,18 +108,22 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     ModelStats ms;
     ms.cls = m.info.cls;
     const auto t0 = std::chrono::steady_clock::now();
-    const auto windows = scan(m.cascade, grey, so, &ms.scan);
+    auto [it, fresh] = channels.try_emplace(m.info.channel);
+    if (fresh) it->second = channel_of(bgr, m.info.channel);
+    const auto windows = scan(m.cascade, it->second, so, &ms.scan);
     const auto t1 = std::chrono::steady_clock::now();
     // Neighbouring windows are grouped first and the SVM looks once at each
     // group (its mean window): a ball draws tens of neighbouring windows,
     // and one look at their consensus costs a tenth of looking at each.
-    const std::vector<cv::Rect> groups = group_windows(windows, std::max(1, o.scan.min_neighbors));
+    std::vector<int> counts;
+    const std::vector<cv::Rect> groups = group_windows(windows, std::max(1, o.scan.min_neighbors), &counts);
     std::vector<cv::Rect> kept;
     std::vector<double> scores;
-    for (const auto& w : groups) {
-      const double d = o.svm_stage ? m.svm.decision(crop_with_border(bgr, w)) : 1.0;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      // The cascade alone ranks its groups by how many windows agree.
+      const double d = o.svm_stage ? m.svm.decision(crop_with_border(bgr, groups[g])) : counts[g];
       if (d > 0) {
-        kept.push_back(w);
+        kept.push_back(groups[g]);
         scores.push_back(d);
       }
     }

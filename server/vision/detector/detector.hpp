@@ -7,7 +7,7 @@
 // A model folder holds one sub-folder per model, as percept-train writes it:
 // cascade.xml, svm.yml.gz, team.yml.gz (robots only) and manifest.yaml (the class,
 // the crop margin, the object's size for the ground prior, how far a window may
-// pass the image edge, the teams).
+// pass the image edge, the channel, the teams).
 //
 // With the camera's pose, each window size is searched only on the rows
 // where an object of the model's height standing on the floor looks that
@@ -21,6 +21,8 @@
 #include <opencv2/core.hpp>
 
 #include "camera/camera_model.hpp"
+#include "vision/detector/channel.hpp"
+#include "vision/detector/ground_prior.hpp"
 #include "vision/detector/team_classifier.hpp"
 #include "vision/haar/cascade.hpp"
 #include "vision/haar/detector.hpp"
@@ -33,8 +35,10 @@ struct ModelInfo {
   std::vector<std::string> voc_names;  // the dataset classes it was trained on
   std::vector<std::string> teams;      // robots: the marker colours it tells apart
   double margin = 0.15;         // the window is this much larger than the object's box
-  double object_size_cm = 0;  // side profile for the ground prior (GroundPrior); 0: none
+  Shape shape = Shape::kBox;    // for the ground prior (GroundPrior)
+  double object_size_cm = 0;    // its size; 0: no ground prior
   double outside = 0;           // share of a window that may pass the image edge
+  Channel channel = Channel::kGrey;  // what the cascade looks at
 };
 
 struct ClassModel {

@@ -2,37 +2,96 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "camera/head_geometry.hpp"
 
 namespace percept::vision {
 
-GroundPrior::GroundPrior(const camera::CameraModel& camera, const Eigen::Isometry3d& robot_T_camera, double size_cm) {
+Shape parse_shape(const std::string& n) {
+  if (n == "box") return Shape::kBox;
+  if (n == "sphere") return Shape::kSphere;
+  throw std::invalid_argument("unknown shape '" + n + "' (box | sphere)");
+}
+
+std::string shape_name(Shape s) { return s == Shape::kSphere ? "sphere" : "box"; }
+
+namespace {
+
+struct Span {
+  double top, bottom;  // image rows
+};
+
+// The rows a box-profile object standing at `floor` spans.
+std::optional<Span> box_span(const camera::CameraModel& cam, const Eigen::Isometry3d& pose, const Eigen::Vector3d& floor,
+                             double size) {
+  Eigen::Vector3d away(floor.x() - pose.translation().x(), floor.y() - pose.translation().y(), 0);
+  if (away.norm() < 1e-9) return std::nullopt;
+  away.normalize();
+  const auto bottom = camera::robot_to_pixel(cam, pose, floor);
+  const auto top = camera::robot_to_pixel(cam, pose, floor + size * away + Eigen::Vector3d(0, 0, size));
+  if (!bottom || !top) return std::nullopt;
+  return Span{top->y(), bottom->y()};
+}
+
+// The rows the silhouette of a sphere of radius r touching the floor at
+// `floor` spans: the two rays tangent to it in the vertical plane of the
+// ray to its centre.
+std::optional<Span> sphere_span(const camera::CameraModel& cam, const Eigen::Isometry3d& pose, const Eigen::Vector3d& floor,
+                                double r) {
+  const Eigen::Vector3d o = pose.translation();
+  const Eigen::Vector3d d = floor + Eigen::Vector3d(0, 0, r) - o;
+  const double dist = d.norm();
+  if (dist <= r * 1.0001) return std::nullopt;
+  const Eigen::Vector3d c = d / dist;
+  Eigen::Vector3d axis = c.cross(Eigen::Vector3d::UnitZ());
+  if (axis.norm() < 1e-9) return std::nullopt;
+  axis.normalize();
+  const double a = std::asin(r / dist);
+  const Eigen::Vector3d side = axis.cross(c);
+  const auto p1 = camera::robot_to_pixel(cam, pose, o + dist * (c * std::cos(a) + side * std::sin(a)));
+  const auto p2 = camera::robot_to_pixel(cam, pose, o + dist * (c * std::cos(a) - side * std::sin(a)));
+  if (!p1 || !p2) return std::nullopt;
+  return Span{std::min(p1->y(), p2->y()), std::max(p1->y(), p2->y())};
+}
+
+std::optional<Span> span_at(const camera::CameraModel& cam, const Eigen::Isometry3d& pose, double u, double contact_row,
+                            const Profile& p) {
+  const auto floor = camera::pixel_to_plane(cam, pose, {u, contact_row});
+  if (!floor) return std::nullopt;
+  return p.shape == Shape::kBox ? box_span(cam, pose, *floor, p.size_cm) : sphere_span(cam, pose, *floor, p.size_cm / 2);
+}
+
+}  // namespace
+
+GroundPrior::GroundPrior(const camera::CameraModel& camera, const Eigen::Isometry3d& robot_T_camera, const Profile& profile) {
   const auto& k = camera.intrinsics();
   image_rows_ = k.height_px;
   // Rows below the image too: the bottoms of objects the image edge cuts.
   const int table = k.height_px + k.height_px / 2;
   lo_.assign(static_cast<std::size_t>(table), -1);
   hi_.assign(static_cast<std::size_t>(table), -1);
-  const double columns[] = {0.0, k.cx_px, k.width_px - 1.0};
-  for (int v = 0; v < table; ++v) {
-    double lo = 1e9, hi = -1;
-    for (double u : columns) {
-      const auto floor = camera::pixel_to_plane(camera, robot_T_camera, {u, static_cast<double>(v)});
-      if (!floor) continue;
-      Eigen::Vector3d away(floor->x() - robot_T_camera.translation().x(), floor->y() - robot_T_camera.translation().y(), 0);
-      if (away.norm() < 1e-9) continue;
-      away.normalize();
-      const auto top = camera::robot_to_pixel(camera, robot_T_camera, *floor + size_cm * away + Eigen::Vector3d(0, 0, size_cm));
-      if (!top) continue;
-      const double h = v - top->y();
-      if (h <= 0) continue;
-      lo = std::min(lo, h);
-      hi = std::max(hi, h);
+  if (profile.size_cm <= 0) return;
+  for (double u : {0.0, k.cx_px, k.width_px - 1.0}) {
+    // Objects standing on the floor along this column, nearer and nearer:
+    // (box bottom, box height), then read off at every bottom row.
+    std::vector<std::pair<double, double>> seen;
+    for (double v = -0.5 * k.height_px; v < table + 0.5 * k.height_px; v += 0.5) {
+      const auto s = span_at(camera, robot_T_camera, u, v, profile);
+      if (s && s->bottom > s->top) seen.emplace_back(s->bottom, s->bottom - s->top);
     }
-    if (hi > 0) {
-      lo_[static_cast<std::size_t>(v)] = lo;
-      hi_[static_cast<std::size_t>(v)] = hi;
+    for (std::size_t i = 1; i < seen.size(); ++i) {
+      const auto [b0, h0] = seen[i - 1];
+      const auto [b1, h1] = seen[i];
+      if (b1 <= b0) continue;
+      for (int row = static_cast<int>(std::ceil(b0)); row < b1 && row < table; ++row) {
+        if (row < 0) continue;
+        const double h = h0 + (h1 - h0) * (row - b0) / (b1 - b0);
+        auto& lo = lo_[static_cast<std::size_t>(row)];
+        auto& hi = hi_[static_cast<std::size_t>(row)];
+        lo = lo < 0 ? h : std::min(lo, h);
+        hi = std::max(hi, h);
+      }
     }
   }
 }
@@ -60,22 +119,39 @@ std::vector<std::pair<int, int>> GroundPrior::window_rows(double window_px, doub
   return out;
 }
 
-// The box bottom on the floor at horizontal distance r from the camera, its
-// top edge at height s and distance r + s on the ray through the box top.
-std::optional<double> GroundPrior::profile_size(const camera::CameraModel& cam, const Eigen::Isometry3d& pose, const cv::Rect& box) {
-  const double u = box.x + box.width / 2.0;
-  const auto floor = camera::pixel_to_plane(cam, pose, {u, box.y + box.height - 1.0});
-  if (!floor) return std::nullopt;
-  const Eigen::Vector3d o = pose.translation(), d = pose.linear() * cam.ray({u, static_cast<double>(box.y)});
-  const double r = std::hypot(floor->x() - o.x(), floor->y() - o.y());
-  const double dh = std::hypot(d.x(), d.y());
-  // On the ray, horizontal distance t dh and height o.z + t d.z; want
-  // t dh = r + s and o.z + t d.z = s.
-  if (dh - d.z() <= 1e-9) return std::nullopt;
-  const double t = (r + o.z()) / (dh - d.z());
-  const double s = o.z() + t * d.z();
-  if (t <= 0 || s <= 0) return std::nullopt;
-  return s;
+std::optional<double> GroundPrior::fit_size(Shape shape, const camera::CameraModel& cam, const Eigen::Isometry3d& pose,
+                                            const cv::Rect& box) {
+  const double u = box.x + box.width / 2.0, bottom = box.y + box.height - 1.0;
+  // The predicted box height of an object of `size` whose box bottom is on
+  // the box's bottom row: the contact row (above the box bottom: a sphere
+  // hangs over its contact point) found by bisection.
+  const auto height = [&](double size) -> std::optional<double> {
+    const Profile p{shape, size};
+    double lo = bottom - 0.5 * cam.intrinsics().height_px, hi = bottom;
+    std::optional<Span> at;
+    for (int i = 0; i < 40; ++i) {
+      const double mid = (lo + hi) / 2;
+      const auto s = span_at(cam, pose, u, mid, p);
+      if (!s) {
+        lo = mid;  // above the horizon: nearer
+        continue;
+      }
+      at = s;
+      (s->bottom < bottom ? lo : hi) = mid;
+    }
+    if (!at || std::abs(at->bottom - bottom) > 1.0) return std::nullopt;
+    return at->bottom - at->top;
+  };
+  double lo = 0.2, hi = 60;
+  const auto h_lo = height(lo), h_hi = height(hi);
+  if (!h_lo || !h_hi || box.height < *h_lo || box.height > *h_hi) return std::nullopt;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    const auto h = height(mid);
+    if (!h) return std::nullopt;
+    (*h < box.height ? lo : hi) = mid;
+  }
+  return std::sqrt(lo * hi);
 }
 
 }  // namespace percept::vision

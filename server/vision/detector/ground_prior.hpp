@@ -7,6 +7,7 @@
 // scales").
 
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -17,13 +18,24 @@
 
 namespace percept::vision {
 
+// How an object's box follows from where it stands: a box profile (a
+// square `size_cm` high and deep seen from the side: the box bottom is its
+// front edge on the floor, the box top its back top edge; robots, goals) or
+// a sphere of diameter `size_cm` resting on the floor (the box is its
+// silhouette, which seen from above is taller than a box's front-to-back
+// line: the ball).
+enum class Shape { kBox, kSphere };
+Shape parse_shape(const std::string& name);  // box | sphere; throws std::invalid_argument
+std::string shape_name(Shape s);
+
+struct Profile {
+  Shape shape = Shape::kBox;
+  double size_cm = 0;
+};
+
 class GroundPrior {
  public:
-  // The object is modelled by its side profile, a square `size_cm` high
-  // and deep: its box bottom is the front edge on the floor, its box top
-  // the back top edge (a ball, a robot or a goal seen from above looks
-  // taller than its height alone, more so the steeper the view).
-  GroundPrior(const camera::CameraModel& camera, const Eigen::Isometry3d& robot_T_camera, double size_cm);
+  GroundPrior(const camera::CameraModel& camera, const Eigen::Isometry3d& robot_T_camera, const Profile& profile);
 
   // Smallest and largest box height (px), over the image's columns, of an
   // object whose box bottom is on image row `bottom_row`; nullopt when that
@@ -36,11 +48,11 @@ class GroundPrior {
   // windows may pass the image's top and bottom by `reach_px`.
   std::vector<std::pair<int, int>> window_rows(double window_px, double object_px, double tolerance, int reach_px = 0) const;
 
-  // The profile size that explains an object's box (its bottom edge on the
-  // floor, its top the back top edge); nullopt if the box does not stand on
-  // the floor. percept-train estimates a model's size from these.
-  static std::optional<double> profile_size(const camera::CameraModel& camera, const Eigen::Isometry3d& robot_T_camera,
-                                            const cv::Rect& box);
+  // The size (of `shape`) that explains an object's box, its bottom on the
+  // floor; nullopt if the box does not stand on the floor. percept-train
+  // estimates a model's size from these.
+  static std::optional<double> fit_size(Shape shape, const camera::CameraModel& camera,
+                                        const Eigen::Isometry3d& robot_T_camera, const cv::Rect& box);
 
  private:
   int image_rows_ = 0;

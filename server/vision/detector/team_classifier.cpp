@@ -8,15 +8,31 @@
 namespace percept::vision {
 
 cv::Mat TeamClassifier::features(const cv::Mat& bgr) {
+  // The marker is on top of the robot, in the middle: the upper part of the
+  // window's middle (not its sides, where a goal or another robot may
+  // stand), and there its most colourful pixels (the body is dark, the
+  // carpet a paler green): a Cr/Cb histogram of the most saturated fifth of
+  // them, and their mean Cr and Cb.
+  const cv::Rect top(bgr.cols / 5, bgr.rows / 20, std::max(1, bgr.cols * 3 / 5), std::max(1, bgr.rows * 2 / 5));
   cv::Mat w, ycc;
-  cv::resize(bgr.rowRange(0, std::max(1, bgr.rows / 2)), w, {16, 8}, 0, 0, cv::INTER_AREA);
+  cv::resize(bgr(top & cv::Rect({0, 0}, bgr.size())), w, {24, 16}, 0, 0, cv::INTER_AREA);
   cv::cvtColor(w, ycc, cv::COLOR_BGR2YCrCb);
-  cv::Mat out = cv::Mat::zeros(1, 64, CV_32F);
+  std::vector<std::pair<int, cv::Vec3b>> px;
   for (int r = 0; r < ycc.rows; ++r) {
     for (int c = 0; c < ycc.cols; ++c) {
       const auto& p = ycc.at<cv::Vec3b>(r, c);
-      out.at<float>(0, (p[1] >> 5) * 8 + (p[2] >> 5)) += 1.0f / static_cast<float>(w.total());
+      px.emplace_back((p[1] - 128) * (p[1] - 128) + (p[2] - 128) * (p[2] - 128), p);
     }
+  }
+  const std::size_t n = px.size() / 5;
+  std::partial_sort(px.begin(), px.begin() + static_cast<long>(n), px.end(),
+                    [](const auto& a, const auto& b) { return a.first > b.first; });
+  cv::Mat out = cv::Mat::zeros(1, kFeatures, CV_32F);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = px[i].second;
+    out.at<float>(0, (p[1] >> 5) * 8 + (p[2] >> 5)) += 1.0f / static_cast<float>(n);
+    out.at<float>(0, 64) += static_cast<float>(p[1]) / (255.0f * static_cast<float>(n));
+    out.at<float>(0, 65) += static_cast<float>(p[2]) / (255.0f * static_cast<float>(n));
   }
   return out;
 }
@@ -69,7 +85,7 @@ void TeamClassifier::load(const std::string& path) {
   } catch (const cv::Exception& e) {
     throw std::runtime_error(path + ": not a team classifier (" + e.msg + ")");
   }
-  if (!svm->isTrained() || svm->getVarCount() != 64 || names.size() < 2) {
+  if (!svm->isTrained() || svm->getVarCount() != kFeatures || names.size() < 2) {
     throw std::runtime_error(path + ": not a team classifier for these features (or fewer than two teams)");
   }
   svm_ = svm;

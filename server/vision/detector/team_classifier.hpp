@@ -1,8 +1,7 @@
 #pragma once
 // TeamClassifier: tells robots apart by the colour of their top marker (the
-// paper's robots carry a team colour on top). An RBF SVM on a Cr/Cb
-// histogram of the upper half of the detection window, where the marker is
-// when the camera looks down at a robot.
+// paper's robots carry a team colour on top). An RBF SVM on the colour of
+// the most saturated pixels of the window's upper middle (features()).
 
 #include <string>
 #include <vector>
@@ -24,7 +23,8 @@ class TeamClassifier {
   // Throws std::runtime_error naming the file when it is missing or wrong.
   void load(const std::string& path);
 
-  static cv::Mat features(const cv::Mat& bgr_window);  // 1 x 64, CV_32F
+  static constexpr int kFeatures = 66;
+  static cv::Mat features(const cv::Mat& bgr_window);  // 1 x kFeatures, CV_32F
 
  private:
   cv::Ptr<cv::ml::SVM> svm_;

@@ -99,7 +99,7 @@ std::vector<cv::Rect> scan(const Cascade& c, const cv::Mat& gray, const ScanOpti
   return hits;
 }
 
-std::vector<cv::Rect> group_windows(const std::vector<cv::Rect>& windows, int min_count) {
+std::vector<cv::Rect> group_windows(const std::vector<cv::Rect>& windows, int min_count, std::vector<int>* counts) {
   std::vector<int> labels;
   const int n = cv::partition(windows, labels, [](const cv::Rect& a, const cv::Rect& b) {
     const double d = 0.2 * (std::min(a.width, b.width) + std::min(a.height, b.height)) * 0.5;
@@ -117,8 +117,10 @@ std::vector<cv::Rect> group_windows(const std::vector<cv::Rect>& windows, int mi
     ++count[g];
   }
   std::vector<cv::Rect> out;
+  if (counts) counts->clear();
   for (std::size_t g = 0; g < sum.size(); ++g) {
     if (count[g] < min_count) continue;
+    if (counts) counts->push_back(count[g]);
     const double c = count[g];
     out.emplace_back(static_cast<int>(std::lround(sum[g].x / c)), static_cast<int>(std::lround(sum[g].y / c)),
                      static_cast<int>(std::lround(sum[g].width / c)), static_cast<int>(std::lround(sum[g].height / c)));

@@ -44,7 +44,8 @@ std::vector<cv::Rect> scan(const Cascade& cascade, const cv::Mat& gray, const Sc
 
 // Groups neighbouring windows (cv::groupRectangles' rule, eps 0.2: corners
 // within a fifth of the mean size) and returns each group's mean window,
-// for groups of at least `min_count` windows.
-std::vector<cv::Rect> group_windows(const std::vector<cv::Rect>& windows, int min_count);
+// for groups of at least `min_count` windows (`counts`, if given, gets each
+// group's size).
+std::vector<cv::Rect> group_windows(const std::vector<cv::Rect>& windows, int min_count, std::vector<int>* counts = nullptr);
 
 }  // namespace percept::vision

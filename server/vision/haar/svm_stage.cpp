@@ -1,5 +1,6 @@
 #include "vision/haar/svm_stage.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -29,16 +30,25 @@ cv::Mat window_features(const cv::Mat& bgr) {
   return out;
 }
 
-void SvmStage::train(const std::vector<cv::Mat>& pos, const std::vector<cv::Mat>& neg) {
-  if (pos.empty() || neg.empty()) throw std::invalid_argument("SvmStage::train needs positive and negative windows");
-  cv::Mat x, y;
-  for (const auto& p : pos) {
-    x.push_back(window_features(p));
-    y.push_back(1);
+SvmStage::Report SvmStage::train(const std::vector<cv::Mat>& pos, const std::vector<cv::Mat>& neg, double min_hit_rate) {
+  if (pos.size() < 5 || neg.size() < 5) throw std::invalid_argument("SvmStage::train needs five positive and five negative windows or more");
+  // Every fifth window is held out to set the threshold.
+  cv::Mat x, y, held_pos, held_neg;
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    if (i % 5 == 4) {
+      held_pos.push_back(window_features(pos[i]));
+    } else {
+      x.push_back(window_features(pos[i]));
+      y.push_back(1);
+    }
   }
-  for (const auto& n : neg) {
-    x.push_back(window_features(n));
-    y.push_back(-1);
+  for (std::size_t i = 0; i < neg.size(); ++i) {
+    if (i % 5 == 4) {
+      held_neg.push_back(window_features(neg[i]));
+    } else {
+      x.push_back(window_features(neg[i]));
+      y.push_back(-1);
+    }
   }
   svm_ = cv::ml::SVM::create();
   svm_->setType(cv::ml::SVM::C_SVC);
@@ -55,16 +65,33 @@ void SvmStage::train(const std::vector<cv::Mat>& pos, const std::vector<cv::Mat>
   svm_->predict(x, out, cv::ml::StatModel::RAW_OUTPUT);
   double pos_mean = 0, neg_mean = 0;
   for (int i = 0; i < out.rows; ++i) (y.at<int>(i) > 0 ? pos_mean : neg_mean) += out.at<float>(i);
-  pos_mean /= static_cast<double>(pos.size());
-  neg_mean /= static_cast<double>(neg.size());
   sign_ = pos_mean > neg_mean ? 1.0 : -1.0;
+  threshold_ = 0;
+  const auto decisions = [&](const cv::Mat& f) {
+    cv::Mat o;
+    svm_->predict(f, o, cv::ml::StatModel::RAW_OUTPUT);
+    std::vector<double> d;
+    for (int i = 0; i < o.rows; ++i) d.push_back(sign_ * o.at<float>(i));
+    return d;
+  };
+  Report r;
+  std::vector<double> dp = decisions(held_pos), dn = decisions(held_neg);
+  std::sort(dp.begin(), dp.end());
+  const auto k = static_cast<std::size_t>(std::floor((1.0 - min_hit_rate) * static_cast<double>(dp.size())));
+  threshold_ = std::min(0.0, dp[std::min(k, dp.size() - 1)] - 1e-6);
+  r.threshold = threshold_;
+  r.held_out_hit_rate = static_cast<double>(std::count_if(dp.begin(), dp.end(), [&](double d) { return d > threshold_; })) /
+                        static_cast<double>(dp.size());
+  r.held_out_false_alarm = static_cast<double>(std::count_if(dn.begin(), dn.end(), [&](double d) { return d > threshold_; })) /
+                           static_cast<double>(dn.size());
+  return r;
 }
 
 double SvmStage::decision(const cv::Mat& bgr) const {
   if (!trained()) throw std::logic_error("SvmStage used before training or loading");
   cv::Mat out;
   svm_->predict(window_features(bgr), out, cv::ml::StatModel::RAW_OUTPUT);
-  return sign_ * out.at<float>(0);
+  return sign_ * out.at<float>(0) - threshold_;
 }
 
 double SvmStage::confidence(double d) { return 1.0 / (1.0 + std::exp(-2.0 * d)); }
@@ -74,7 +101,7 @@ void SvmStage::save(const std::string& path) const {
   cv::FileStorage fs(path, cv::FileStorage::WRITE);
   if (!fs.isOpened()) throw std::runtime_error(path + ": cannot write the SVM stage");
   svm_->write(fs);
-  fs << "percept_decision_sign" << sign_;
+  fs << "percept_decision_sign" << sign_ << "percept_threshold" << threshold_;
 }
 
 void SvmStage::load(const std::string& path) {
@@ -96,6 +123,7 @@ void SvmStage::load(const std::string& path) {
   }
   svm_ = svm;
   sign_ = fs["percept_decision_sign"].empty() ? 1.0 : static_cast<double>(fs["percept_decision_sign"]);
+  threshold_ = fs["percept_threshold"].empty() ? 0.0 : static_cast<double>(fs["percept_threshold"]);
 }
 
 }  // namespace percept::vision

@@ -22,8 +22,16 @@ cv::Mat window_features(const cv::Mat& bgr_window);  // 1 x 340, CV_32F
 
 class SvmStage {
  public:
-  // Trains with C and gamma cross-validated over a coarse grid (cv::ml::SVM::trainAuto).
-  void train(const std::vector<cv::Mat>& positive_windows, const std::vector<cv::Mat>& negative_windows);
+  // Trains with C and gamma cross-validated over a coarse grid
+  // (cv::ml::SVM::trainAuto) on four fifths of the windows, then lowers the
+  // decision threshold (never raises it) until `min_hit_rate` of the
+  // held-out fifth's positives pass: like a boosted stage, the last stage
+  // must keep nearly every object.
+  struct Report {
+    double held_out_hit_rate = 0, held_out_false_alarm = 0, threshold = 0;
+  };
+  Report train(const std::vector<cv::Mat>& positive_windows, const std::vector<cv::Mat>& negative_windows,
+               double min_hit_rate = 0.99);
   // Signed distance to the boundary, positive for the object.
   double decision(const cv::Mat& bgr_window) const;
   bool accepts(const cv::Mat& bgr_window) const { return decision(bgr_window) > 0; }
@@ -38,6 +46,7 @@ class SvmStage {
  private:
   cv::Ptr<cv::ml::SVM> svm_;
   double sign_ = 1;  // OpenCV's decision sign depends on the label order
+  double threshold_ = 0;
 };
 
 }  // namespace percept::vision

@@ -1,0 +1,39 @@
+#include "vision/detector/channel.hpp"
+
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+namespace percept::vision {
+
+Channel parse_channel(const std::string& n) {
+  if (n == "grey") return Channel::kGrey;
+  if (n == "y") return Channel::kY;
+  if (n == "cr") return Channel::kCr;
+  if (n == "cb") return Channel::kCb;
+  throw std::invalid_argument("unknown channel '" + n + "' (grey | y | cr | cb)");
+}
+
+std::string channel_name(Channel c) {
+  switch (c) {
+    case Channel::kGrey: return "grey";
+    case Channel::kY: return "y";
+    case Channel::kCr: return "cr";
+    case Channel::kCb: return "cb";
+  }
+  return "grey";
+}
+
+cv::Mat channel_of(const cv::Mat& bgr, Channel c) {
+  cv::Mat out;
+  if (c == Channel::kGrey) {
+    cv::cvtColor(bgr, out, cv::COLOR_BGR2GRAY);
+    return out;
+  }
+  cv::Mat ycc;
+  cv::cvtColor(bgr, ycc, cv::COLOR_BGR2YCrCb);
+  cv::extractChannel(ycc, out, c == Channel::kY ? 0 : c == Channel::kCr ? 1 : 2);
+  return out;
+}
+
+}  // namespace percept::vision

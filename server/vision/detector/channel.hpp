@@ -1,0 +1,21 @@
+#pragma once
+// The image channel a model's cascade works on (a setting per model,
+// train.channel): grey for objects that differ from the carpet in
+// brightness (the robots' dark bodies, the goals' walls), Cr for the orange
+// ball (seed 000 works in YCrCb; in Cr the ball is the one strongly red
+// thing on a green field, it stays a blob when motion-blurred, and the
+// carpet is flat, so most windows are rejected at once). cv::CascadeClassifier
+// loads the same cascade; feed it the same channel.
+
+#include <string>
+
+#include <opencv2/core.hpp>
+
+namespace percept::vision {
+
+enum class Channel { kGrey, kY, kCr, kCb };
+Channel parse_channel(const std::string& name);  // grey | y | cr | cb; throws std::invalid_argument
+std::string channel_name(Channel c);
+cv::Mat channel_of(const cv::Mat& bgr, Channel c);  // CV_8UC1
+
+}  // namespace percept::vision
