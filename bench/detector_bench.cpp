@@ -4,7 +4,7 @@
 // one run, one core. Prints milliseconds per frame, the ball recall each
 // reaches on the frames (must-find balls, IoU >= 0.5), and the ratio; JSON
 // with --json.
-//   detector_bench [--models DIR (models)] [--classes ball,robot] [--frames N (40)] [--json FILE]
+//   detector_bench [--models DIR (models)] [--classes ball,robot,goal] [--frames N (40)] [--json FILE]
 //
 // detectMultiScale cannot search below its cascade's window (20 px, a ball
 // of 17 px), so it runs at min size = the window and scale factor 1.15, its
@@ -60,7 +60,7 @@ struct Side {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string models = "models", classes = "ball,robot", json;
+  std::string models = "models", classes = "ball,robot,goal", json;
   int frames = 40;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--models") && i + 1 < argc) models = argv[++i];
@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json = argv[++i];
     else {
-      std::printf("usage: detector_bench [--models DIR (models)] [--classes ball,robot] [--frames N (40)] [--json FILE]\n");
+      std::printf("usage: detector_bench [--models DIR (models)] [--classes ball,robot,goal] [--frames N (40)] [--json FILE]\n");
       return std::strcmp(argv[i], "--help") == 0 ? 0 : 2;
     }
   }
@@ -89,6 +89,7 @@ int main(int argc, char** argv) {
   }
   vision::DetectOptions prior;
   prior.scan.scale_factor = 1.15;
+  prior.prior_tolerance = 0.25;
   prior.scan.min_size = {10, 10};
   prior.scan.min_neighbors = 1;
   vision::DetectOptions whole = prior;

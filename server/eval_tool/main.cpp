@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
   desc.add_options()("command", po::value(&command), "detection | colour")
       ("dataset", po::value(&dataset)->value_name("DIR"), "PASCAL VOC dataset (held out from training)")
       ("models", po::value(&models)->value_name("DIR"), "model folder (one sub-folder per model)")
-      ("classes", po::value(&classes)->default_value("ball,robot"), "comma-separated models to evaluate")
+      ("classes", po::value(&classes)->default_value("ball,robot,goal"), "comma-separated models to evaluate")
       ("compare-svm", po::bool_switch(&compare), "also score the cascade alone, without its SVM stage, on the same frames")
       ("train", po::value(&train)->value_name("DIR"), "colour: the dataset to train the baseline on")
       ("kernels", po::value(&kernels)->default_value(kernels), "colour: SVM kernels to compare (linear, rbf, sigmoid, poly3)")
@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
   if (auto code = cli::parse(argc, argv, "percept-eval",
                              "Evaluates detection models on a labelled dataset: recall, classification rate,\n"
                              "precision, false positives per frame and stage timing, per model and lux.\n"
-                             "Usage: percept-eval detection --dataset DIR --models DIR [--classes ball,robot]\n"
+                             "Usage: percept-eval detection --dataset DIR --models DIR [--classes ball,robot,goal]\n"
                              "       percept-eval colour --train DIR --dataset DIR [--kernels linear,rbf,...]",
                              desc, standard, registry, vm, &pos)) {
     return *code;

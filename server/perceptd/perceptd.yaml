@@ -155,8 +155,8 @@ vision:
   enabled: true
   # model folder, one sub-folder per model (percept-train writes them) [string, default models]
   models_dir: models
-  # comma-separated models to load from it [string, default ball,robot]
-  models: ball,robot
+  # comma-separated models to load from it [string, default ball,robot,goal]
+  models: ball,robot,goal
   # our robots' marker colour: robots of it are teammates (yellow|blue) [string, default yellow]
   team: yellow
   # smallest window searched, pixels (below the cascade's: upsampled) [non-negative integer, default 10]
@@ -167,5 +167,5 @@ vision:
   min_neighbors: 1
   # search each window size only where an object on the floor has that size [boolean, default true]
   ground_prior: true
-  # box heights allowed off the ground prior (fraction) [number, default 0.35]
-  prior_tolerance: 0.35
+  # box heights allowed off the ground prior (fraction) [number, default 0.25]
+  prior_tolerance: 0.25

@@ -6,7 +6,9 @@
 #include <functional>
 #include <thread>
 #include <memory>
+#include <map>
 #include <mutex>
+#include <set>
 #include <string>
 #include <utility>  // Boost 1.74 Asio uses std::exchange without including it
 
@@ -16,6 +18,7 @@
 #include "capture/frame_source.hpp"
 #include "link/link.hpp"
 #include "live/sim_robot.hpp"
+#include "frame_text/names.hpp"
 #include "perceptd/vision_stage.hpp"
 
 namespace percept::perceptd {
@@ -91,6 +94,7 @@ RunStats Service::run(double duration_s) {
   v1::Frame latest;
   double detect_ms_sum = 0;
   std::uint64_t detect_frames = 0;
+  std::map<std::string, int> seen;  // frames with each kind since the last status line
   std::thread camera_thread;
   if (source) {
     camera_thread = std::thread([&] {
@@ -110,6 +114,9 @@ RunStats Service::run(double duration_s) {
           out.set_robot_id(config_.robot_id);
           const double ms = static_cast<double>(monotonic_now_us() - t0) / 1000.0;
           const std::lock_guard lock(latest_mutex);
+          std::set<std::string> kinds;
+          for (const auto& o : out.objects()) kinds.emplace(frame_text::kind_name(o.kind()));
+          for (const auto& k : kinds) ++seen[k];
           latest = std::move(out);
           detect_ms_sum += ms;
           ++detect_frames;
@@ -133,10 +140,14 @@ RunStats Service::run(double duration_s) {
     if (const auto h = head_pose()) out += fmt::format(" head_deg={:.1f},{:.1f}", h->first, h->second);
     if (vision) {
       const std::lock_guard lock(latest_mutex);
-      out += fmt::format(" detect_ms={:.1f} objects={}", detect_frames ? detect_ms_sum / static_cast<double>(detect_frames) : 0.0,
-                         describe_objects(latest));
+      std::string counts;
+      for (const auto& [k, n] : seen) counts += fmt::format("{}{}:{}", counts.empty() ? "" : ",", k, n);
+      out += fmt::format(" detect_ms={:.1f} seen={} objects={}",
+                         detect_frames ? detect_ms_sum / static_cast<double>(detect_frames) : 0.0,
+                         counts.empty() ? "none" : counts, describe_objects(latest));
       detect_ms_sum = 0;
       detect_frames = 0;
+      seen.clear();
     }
     return out;
   };

@@ -23,13 +23,13 @@ namespace percept::perceptd {
 struct VisionConfig {
   bool enabled = true;
   std::string models_dir = "models";
-  std::string models = "ball,robot";
+  std::string models = "ball,robot,goal";
   std::string team = "yellow";  // our marker colour
   std::uint32_t min_size_px = 10;
   double scale_factor = 1.15;
   std::uint32_t min_neighbors = 1;
   bool ground_prior = true;
-  double prior_tolerance = 0.35;
+  double prior_tolerance = 0.25;
 
   void register_all(settings::Registry& registry);
 };

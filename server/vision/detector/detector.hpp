@@ -67,7 +67,7 @@ struct ModelStats {
 struct DetectOptions {
   ScanOptions scan;           // its rows and outside are set per model
   bool ground_prior = true;   // needs the camera pose
-  double prior_tolerance = 0.35;
+  double prior_tolerance = 0.25;
   bool svm_stage = true;      // false: the cascade alone (to compare)
 };
 
