@@ -4,7 +4,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "PERCEPT_BUILD_FUZZ needs clang (libFuzzer): CXX=clang++ CC=clang")
 endif()
-foreach(target sexp_reader_fuzz delimited_fuzz frame_text_fuzz link_decoder_fuzz settings_fuzz)
+foreach(target sexp_reader_fuzz delimited_fuzz frame_text_fuzz link_decoder_fuzz settings_fuzz model_manifest_fuzz)
   add_executable(${target} ${target}.cpp)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
@@ -14,6 +14,7 @@ target_link_libraries(delimited_fuzz PRIVATE percept_delimited percept_proto)
 target_link_libraries(frame_text_fuzz PRIVATE percept_frame_text)
 target_link_libraries(link_decoder_fuzz PRIVATE percept_link_protocol)
 target_link_libraries(settings_fuzz PRIVATE percept_settings)
+target_link_libraries(model_manifest_fuzz PRIVATE percept_detector)
 
 # Seed corpus: real frames from the codec, written at build time.
 add_executable(fuzz_seed_corpus seed_corpus.cpp)

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <algorithm>
 #include <stdexcept>
@@ -19,9 +21,17 @@ namespace percept::vision {
 namespace fs = std::filesystem;
 
 ModelInfo read_model_info(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read the model manifest (missing?)");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_model_info(text.str(), path);
+}
+
+ModelInfo parse_model_info(const std::string& yaml, const std::string& path) {
   YAML::Node y;
   try {
-    y = YAML::LoadFile(path);
+    y = YAML::Load(yaml);
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(path + ": cannot read the model manifest (" + e.what() + ")");
   }
@@ -39,8 +49,9 @@ ModelInfo read_model_info(const std::string& path) {
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": not a model manifest (" + e.what() + ")");
   }
-  if (m.margin < 0 || m.margin > 2 || m.object_size_cm < 0 || m.outside < 0 || m.outside > 0.9) {
-    throw std::runtime_error(path + ": margin, object_size_cm or outside out of range");
+  const auto within = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+  if (!within(m.margin, 0, 2) || !within(m.object_size_cm, 0, 1000) || !within(m.outside, 0, 0.9) || m.cls.empty()) {
+    throw std::runtime_error(path + ": margin (0..2), object_size_cm (0..1000) or outside (0..0.9) out of range, or no class");
   }
   return m;
 }
@@ -85,6 +96,25 @@ std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, c
 
 }  // namespace
 
+std::shared_ptr<const GroundPrior> Detector::prior_for(std::size_t model, const camera::CameraModel& camera,
+                                                      const Eigen::Isometry3d& pose) const {
+  // The floor looks the same from every pan: the key is the camera's height,
+  // its axes' slopes to the floor and the image size.
+  const auto& r = pose.linear();
+  const auto key = std::make_tuple(model, static_cast<int>(std::lround(pose.translation().z() * 100)),
+                                   std::lround(r(2, 0) * 1e4), std::lround(r(2, 1) * 1e4), std::lround(r(2, 2) * 1e4),
+                                   camera.intrinsics().width_px * 10000 + camera.intrinsics().height_px);
+  {
+    const std::lock_guard lock(priors_mutex_);
+    if (const auto it = priors_.find(key); it != priors_.end()) return it->second;
+  }
+  auto p = std::make_shared<const GroundPrior>(camera, pose, Profile{models_[model].info.shape, models_[model].info.object_size_cm});
+  const std::lock_guard lock(priors_mutex_);
+  if (priors_.size() > 512) priors_.clear();  // a bounded memory of recent poses
+  priors_.emplace(key, p);
+  return p;
+}
+
 std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions& o, const Eigen::Isometry3d* pose,
                                         std::vector<ModelStats>* stats) const {
   std::map<Channel, cv::Mat> channels;  // each converted once per frame
@@ -95,11 +125,12 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     ScanOptions so = o.scan;
     so.min_neighbors = 0;  // the SVM looks at every accepted window; merging comes after
     so.outside = m.info.outside;
-    std::optional<GroundPrior> prior;
+    std::shared_ptr<const GroundPrior> prior;
     if (o.ground_prior && pose && m.info.object_size_cm > 0) {
-      prior.emplace(camera_.intrinsics().width_px == bgr.cols ? camera_
-                                                               : camera::CameraModel(camera_.intrinsics().resized(bgr.cols, bgr.rows)),
-                    *pose, Profile{m.info.shape, m.info.object_size_cm});
+      prior = prior_for(static_cast<std::size_t>(&m - models_.data()),
+                        camera_.intrinsics().width_px == bgr.cols ? camera_
+                                                                   : camera::CameraModel(camera_.intrinsics().resized(bgr.cols, bgr.rows)),
+                        *pose);
       const double margin = m.info.margin, tol = o.prior_tolerance, outside = m.info.outside;
       so.rows = [&prior, margin, tol, outside](double window_px) {
         return prior->window_rows(window_px, window_px / (1 + margin), tol, static_cast<int>(std::lround(outside * window_px)));

@@ -13,8 +13,12 @@
 // where an object of the model's height standing on the floor looks that
 // size (GroundPrior).
 
+#include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -76,6 +80,8 @@ class Detector {
   // Loads <dir>/<model>/ for each model; throws std::runtime_error naming
   // the missing, truncated or wrong file.
   static Detector load(const std::string& dir, const std::vector<std::string>& models);
+  Detector() = default;
+  Detector(Detector&& other) noexcept : models_(std::move(other.models_)), camera_(other.camera_) {}
   void add(ClassModel model) { models_.push_back(std::move(model)); }
   void set_camera(const camera::CameraModel& camera) { camera_ = camera; }
 
@@ -87,11 +93,20 @@ class Detector {
   const std::vector<ClassModel>& models() const { return models_; }
 
  private:
+  // The ground prior depends on the camera's height and its tilt to the
+  // floor (not on the pan): kept per model for the last poses seen.
+  std::shared_ptr<const GroundPrior> prior_for(std::size_t model, const camera::CameraModel& camera,
+                                               const Eigen::Isometry3d& pose) const;
+
   std::vector<ClassModel> models_;
   camera::CameraModel camera_;
+  mutable std::mutex priors_mutex_;
+  mutable std::map<std::tuple<std::size_t, int, long, long, long, int>, std::shared_ptr<const GroundPrior>> priors_;
 };
 
-// Reads a model folder's manifest.yaml; throws naming the file.
+// Reads a model folder's manifest.yaml; throws std::runtime_error naming
+// the file. parse_model_info does the same on text, naming `origin`.
 ModelInfo read_model_info(const std::string& path);
+ModelInfo parse_model_info(const std::string& yaml, const std::string& origin);
 
 }  // namespace percept::vision
