@@ -12,12 +12,13 @@ perceptd="$1"
 models="$2"
 sanitizer="${3:-}"
 min_fps=25
-[ -n "$sanitizer" ] && min_fps=2
+min_balls=5
+[ -n "$sanitizer" ] && { min_fps=2; min_balls=1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$perceptd" --sim --duration 3.5 --set log.status_interval_s=1 --set vision.models_dir="$models" 2> "$tmp/log"
 grep -q "ready robot_id=0 camera=sim" "$tmp/log"
-awk -v min_fps="$min_fps" '/ status / {
+awk -v min_fps="$min_fps" -v min_balls="$min_balls" '/ status / {
        for (i = 1; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }
        n++; if (n >= 2) { if (v["fps"] < min_fps || v["fps"] > 35) bad = bad " fps=" v["fps"];
                           if (v["link"] != "up") bad = bad " link=" v["link"] }
@@ -30,7 +31,7 @@ awk -v min_fps="$min_fps" '/ status / {
            if (n < 3) bad = bad " only " n " status lines"
            if (reports < 120) bad = bad " reports=" reports
            if (h < 2) bad = bad " the head did not move"
-           if (balls < 5) bad = bad " the ball was seen in only " balls + 0 " frames"
+           if (balls < min_balls) bad = bad " the ball was seen in only " balls + 0 " frames"
            if (bad != "") { print "perceptd --sim:" bad; exit 1 } }' "$tmp/log" || { cat "$tmp/log"; exit 1; }
 grep -q "stop reason=duration" "$tmp/log"
 echo "perceptd --sim test passed"

@@ -24,15 +24,16 @@ std::string channel_name(Channel c) {
   return "grey";
 }
 
-cv::Mat channel_of(const cv::Mat& bgr, Channel c) {
+cv::Mat channel_of(const cv::Mat& bgr, Channel c, cv::Mat* ycc) {
   cv::Mat out;
   if (c == Channel::kGrey) {
     cv::cvtColor(bgr, out, cv::COLOR_BGR2GRAY);
     return out;
   }
-  cv::Mat ycc;
-  cv::cvtColor(bgr, ycc, cv::COLOR_BGR2YCrCb);
-  cv::extractChannel(ycc, out, c == Channel::kY ? 0 : c == Channel::kCr ? 1 : 2);
+  cv::Mat local;
+  cv::Mat& y = ycc ? *ycc : local;
+  if (y.empty()) cv::cvtColor(bgr, y, cv::COLOR_BGR2YCrCb);
+  cv::extractChannel(y, out, c == Channel::kY ? 0 : c == Channel::kCr ? 1 : 2);
   return out;
 }
 

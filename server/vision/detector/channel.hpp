@@ -16,6 +16,8 @@ namespace percept::vision {
 enum class Channel { kGrey, kY, kCr, kCb };
 Channel parse_channel(const std::string& name);  // grey | y | cr | cb; throws std::invalid_argument
 std::string channel_name(Channel c);
-cv::Mat channel_of(const cv::Mat& bgr, Channel c);  // CV_8UC1
+// CV_8UC1. `ycc` (may be null) keeps the YCrCb conversion for the next
+// channel of the same image.
+cv::Mat channel_of(const cv::Mat& bgr, Channel c, cv::Mat* ycc = nullptr);
 
 }  // namespace percept::vision

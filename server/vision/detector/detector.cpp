@@ -118,6 +118,7 @@ std::shared_ptr<const GroundPrior> Detector::prior_for(std::size_t model, const 
 std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions& o, const Eigen::Isometry3d* pose,
                                         std::vector<ModelStats>* stats) const {
   std::map<Channel, cv::Mat> channels;  // each converted once per frame
+  cv::Mat ycc;
   const cv::Rect image({0, 0}, bgr.size());
   std::vector<Detection> out;
   if (stats) stats->clear();
@@ -140,7 +141,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     ms.cls = m.info.cls;
     const auto t0 = std::chrono::steady_clock::now();
     auto [it, fresh] = channels.try_emplace(m.info.channel);
-    if (fresh) it->second = channel_of(bgr, m.info.channel);
+    if (fresh) it->second = channel_of(bgr, m.info.channel, &ycc);
     const auto windows = scan(m.cascade, it->second, so, &ms.scan);
     const auto t1 = std::chrono::steady_clock::now();
     // Neighbouring windows are grouped first and the SVM looks once at each

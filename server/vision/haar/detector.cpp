@@ -113,6 +113,8 @@ std::vector<cv::Rect> scan(const Cascade& c, const cv::Mat& gray, const ScanOpti
 }
 
 std::vector<cv::Rect> group_windows(const std::vector<cv::Rect>& windows, int min_count, std::vector<int>* counts) {
+  if (counts) counts->clear();
+  if (windows.empty()) return {};  // cv::partition takes &windows[0]
   std::vector<int> labels;
   const int n = cv::partition(windows, labels, [](const cv::Rect& a, const cv::Rect& b) {
     const double d = 0.2 * (std::min(a.width, b.width) + std::min(a.height, b.height)) * 0.5;
