@@ -104,3 +104,20 @@ TEST(HaarFeature, EnumerationCoversEveryPositionAndScaleOnce) {
 
 }  // namespace
 }  // namespace percept::vision
+
+namespace percept::vision {
+namespace {
+
+// The squared-sum table wraps modulo 2^32 on a large bright image; window
+// sums still come back exact.
+TEST(IntegralImage, SquaredSumsStayExactWhereTheTableWraps) {
+  const cv::Mat white(480, 640, CV_8UC1, cv::Scalar(255));
+  const IntegralImage ii(white);
+  const cv::Rect far_corner(600, 440, 40, 40);
+  EXPECT_EQ(ii.squared_sum(far_corner), 1600.0 * 255 * 255);
+  EXPECT_EQ(ii.sum(far_corner), 1600 * 255);
+  EXPECT_EQ(ii.stddev(far_corner), 0.0);
+}
+
+}  // namespace
+}  // namespace percept::vision

@@ -94,17 +94,23 @@ std::vector<cv::Rect> scan(const Cascade& c, const cv::Mat& gray, const ScanOpti
       const int a = std::max(-py, top - 1);
       const int b = std::min(gray.rows + py, last + win.height + 1);
       if (b - a < win.height) continue;
-      const cv::Mat* src = &gray;
-      cv::Range rows(std::max(0, a), std::min(gray.rows, b));
-      if (px > 0 || a < 0 || b > gray.rows) {
-        cv::copyMakeBorder(gray.rowRange(rows), padded, rows.start - a, b - rows.end, px, px, cv::BORDER_REPLICATE);
-        src = &padded;
-        rows = cv::Range::all();
-      }
       const int band_rows = static_cast<int>(std::lround((b - a) / s));
       if (band_rows < c.window.height) continue;
-      cv::resize(src->rowRange(rows), scaled, {sz.width, band_rows}, 0, 0, cv::INTER_LINEAR);
-      scan_band(c, scaled, s, {-px, a}, static_cast<int>(std::floor((top - a) / s)),
+      const cv::Range rows(std::max(0, a), std::min(gray.rows, b));
+      cv::Point origin(-px, a);
+      if (px > 0 || a < 0 || b > gray.rows) {
+        // Resized first, then padded at the smaller size (the border
+        // repeated): the same pixels, a fraction of the copying.
+        const int left = static_cast<int>(std::lround(px / s));
+        const int up = static_cast<int>(std::lround((rows.start - a) / s));
+        const int inside_rows = std::max(1, static_cast<int>(std::lround(rows.size() / s)));
+        cv::resize(gray.rowRange(rows), padded, {std::max(1, sz.width - 2 * left), inside_rows}, 0, 0, cv::INTER_LINEAR);
+        cv::copyMakeBorder(padded, scaled, up, std::max(0, band_rows - up - inside_rows), left, left, cv::BORDER_REPLICATE);
+        origin = {-static_cast<int>(std::lround(left * s)), a};
+      } else {
+        cv::resize(gray.rowRange(rows), scaled, {sz.width, band_rows}, 0, 0, cv::INTER_LINEAR);
+      }
+      scan_band(c, scaled, s, origin, static_cast<int>(std::floor((top - a) / s)),
                 static_cast<int>(std::ceil((last - a) / s)), gray.size(), o.outside > 0, hits, stats);
     }
   }
