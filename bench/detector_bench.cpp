@@ -24,6 +24,7 @@
 
 #include "render/renderer.hpp"
 #include "vision/detector/detector.hpp"
+#include "vision/haar/cascade_trainer.hpp"
 #include "world/world_generator.hpp"
 
 using namespace percept;
@@ -118,11 +119,7 @@ int main(int argc, char** argv) {
         std::vector<cv::Rect> found;
         theirs[m].detectMultiScale(grey, found, 1.15, 1, 0, detector.models()[m].cascade.window);
         if (m == ball) {
-          const double f = 1.0 / (1.0 + detector.models()[m].info.margin);  // window -> object box
-          for (const auto& w : found) {
-            theirs_ball.emplace_back(static_cast<int>(w.x + w.width * (1 - f) / 2), static_cast<int>(w.y + w.height * (1 - f) / 2),
-                                     static_cast<int>(w.width * f), static_cast<int>(w.height * f));
-          }
+          for (const auto& w : found) theirs_ball.push_back(vision::object_box(w, detector.models()[m].info.margin));
         }
       }
       auto t3 = std::chrono::steady_clock::now();

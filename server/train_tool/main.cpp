@@ -126,13 +126,11 @@ CascadeWindows cascade_windows(const vision::Cascade& c, const train::TrainingSe
   raw.min_size = {static_cast<int>(s.min_box_px), static_cast<int>(s.min_box_px)};
   raw.min_neighbors = 0;
   raw.outside = s.outside;
-  const double f = 1.0 / (1.0 + s.margin);
   for (std::size_t i = 0; i < ts.backgrounds.size(); ++i) {
     const cv::Mat colour = cv::imread(ts.image_paths[i], cv::IMREAD_COLOR);
     const cv::Rect image({0, 0}, colour.size());
     for (const auto& w : vision::group_windows(vision::scan(c, ts.backgrounds[i].grey, raw), 1)) {
-      const cv::Rect box = cv::Rect(static_cast<int>(w.x + w.width * (1 - f) / 2), static_cast<int>(w.y + w.height * (1 - f) / 2),
-                                    static_cast<int>(w.width * f), static_cast<int>(w.height * f)) & image;
+      const cv::Rect box = vision::object_box(w, s.margin) & image;
       bool hit = false;
       for (const auto& a : ts.backgrounds[i].avoid) {
         const double inter = (box & a).area();
@@ -198,8 +196,8 @@ int main(int argc, char** argv) {
     g.head = ts.head;
     const train::TrainingSet set = train::gather(dataset, g);
     if (set.positives.empty()) throw std::runtime_error(dataset + ": no usable '" + cls + "' objects");
-    const double height_cm = ts.object_size_cm > 0 ? ts.object_size_cm : train::median_size(set.sizes_cm);
-    std::fprintf(stderr, "object size for the ground prior: %.2f cm (%s)\n", height_cm,
+    const double size_cm = ts.object_size_cm > 0 ? ts.object_size_cm : train::median_size(set.sizes_cm);
+    std::fprintf(stderr, "object size for the ground prior: %.2f cm (%s)\n", size_cm,
                  ts.object_size_cm > 0 ? "set" : (set.sizes_cm.empty() ? "no head poses: no ground prior" : "estimated"));
 
     vision::CascadeTrainOptions o;
@@ -269,7 +267,7 @@ int main(int argc, char** argv) {
     std::ofstream m(fs::path(out) / "manifest.yaml");
     m << "# percept-train " << kVersion << "\nclass: " << cls << "\nvoc_names: [";
     for (std::size_t i = 0; i < g.voc_names.size(); ++i) m << (i ? ", " : "") << g.voc_names[i];
-    m << "]\nmargin: " << ts.margin << "\nobject_size_cm: " << height_cm << "\noutside: " << ts.outside << "\nchannel: " << ts.channel << "\nshape: " << ts.shape << "\nteams: [";
+    m << "]\nmargin: " << ts.margin << "\nobject_size_cm: " << size_cm << "\noutside: " << ts.outside << "\nchannel: " << ts.channel << "\nshape: " << ts.shape << "\nteams: [";
     bool first = true;
     for (const auto& t : teams) {
       m << (first ? "" : ", ") << t;

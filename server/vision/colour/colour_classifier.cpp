@@ -62,10 +62,11 @@ void ColourClassifier::train(const cv::Mat& ycc, const cv::Mat& labels, SvmKerne
 
 void ColourClassifier::fill_lut(const cv::Ptr<cv::ml::SVM>& svm) {
   cv::Mat cells(32 * 32 * 32, 3, CV_32F);
+  const auto centre = [](int cell) { return static_cast<float>(cell * 8 + 4) / 255.0f; };  // of a 32-level cell
   for (int i = 0; i < cells.rows; ++i) {
-    cells.at<float>(i, 0) = ((i / 1024) * 8 + 4) / 255.0f;
-    cells.at<float>(i, 1) = (((i / 32) % 32) * 8 + 4) / 255.0f;
-    cells.at<float>(i, 2) = ((i % 32) * 8 + 4) / 255.0f;
+    cells.at<float>(i, 0) = centre(i / 1024);
+    cells.at<float>(i, 1) = centre((i / 32) % 32);
+    cells.at<float>(i, 2) = centre(i % 32);
   }
   cv::Mat out;
   svm->predict(cells, out);

@@ -124,7 +124,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
   if (stats) stats->clear();
   for (const auto& m : models_) {
     ScanOptions so = o.scan;
-    so.min_neighbors = 0;  // the SVM looks at every accepted window; merging comes after
+    so.min_neighbors = 0;  // every accepted window; they are grouped below
     so.outside = m.info.outside;
     std::shared_ptr<const GroundPrior> prior;
     if (o.ground_prior && pose && m.info.object_size_cm > 0) {
@@ -164,14 +164,9 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     ms.cascade_accepted = static_cast<long>(groups.size());
     ms.svm_rejected = static_cast<long>(groups.size() - kept.size());
     for (const std::size_t i : suppress_overlaps(kept, scores)) {
-      const double f = 1.0 / (1.0 + m.info.margin);
-      const cv::Rect2d w(kept[i]);
-      const cv::Rect2d obj(w.x + w.width * (1 - f) / 2, w.y + w.height * (1 - f) / 2, w.width * f, w.height * f);
       Detection d;
       d.cls = m.info.cls;
-      d.box = cv::Rect(cv::Point(static_cast<int>(std::lround(obj.x)), static_cast<int>(std::lround(obj.y))),
-                       cv::Point(static_cast<int>(std::lround(obj.br().x)), static_cast<int>(std::lround(obj.br().y)))) &
-              image;
+      d.box = object_box(kept[i], m.info.margin) & image;
       if (d.box.empty()) continue;
       d.centroid = {d.box.x + d.box.width / 2.0, d.box.y + d.box.height / 2.0};
       d.confidence = o.svm_stage ? SvmStage::confidence(scores[i]) : 0.5;

@@ -1,6 +1,7 @@
 #include "vision/haar/cascade_trainer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <map>
 #include <numeric>
@@ -28,6 +29,13 @@ std::optional<cv::Rect> object_crop(const cv::Rect& box, cv::Point centre, doubl
   const cv::Rect allowed(-rx, -ry, image.width + 2 * rx, image.height + 2 * ry);
   if ((crop & allowed) != crop) return std::nullopt;
   return crop;
+}
+
+cv::Rect object_box(const cv::Rect& w, double margin) {
+  const double f = 1.0 / (1.0 + margin);
+  const double x0 = w.x + w.width * (1 - f) / 2, y0 = w.y + w.height * (1 - f) / 2;
+  return {cv::Point(static_cast<int>(std::lround(x0)), static_cast<int>(std::lround(y0))),
+          cv::Point(static_cast<int>(std::lround(x0 + w.width * f)), static_cast<int>(std::lround(y0 + w.height * f)))};
 }
 
 cv::Mat crop_with_border(const cv::Mat& image, const cv::Rect& r) {

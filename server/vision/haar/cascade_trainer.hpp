@@ -58,6 +58,10 @@ Cascade train_cascade(const std::vector<cv::Mat>& positives, const std::vector<B
 std::optional<cv::Rect> object_crop(const cv::Rect& box, cv::Point centre, double margin, cv::Size image,
                                     double outside = 0, double aspect = 1);
 
+// The object's box in a window: the window less the crop margin, about its
+// centre (object_crop's inverse; a detector reports this).
+cv::Rect object_box(const cv::Rect& window, double margin);
+
 // The pixels of `r` in `image`, the image's border repeated where r passes
 // it (as the scan pads windows that pass the edge).
 cv::Mat crop_with_border(const cv::Mat& image, const cv::Rect& r);
