@@ -13,10 +13,12 @@ models="$2"
 sanitizer="${3:-}"
 min_fps=25
 min_balls=5
-[ -n "$sanitizer" ] && { min_fps=2; min_balls=1; }
+duration=3.5
+# Under a sanitizer loading the models and starting up take a second more.
+[ -n "$sanitizer" ] && { min_fps=2; min_balls=1; duration=6; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$perceptd" --sim --duration 3.5 --set log.status_interval_s=1 --set vision.models_dir="$models" 2> "$tmp/log"
+"$perceptd" --sim --duration "$duration" --set log.status_interval_s=1 --set vision.models_dir="$models" 2> "$tmp/log"
 grep -q "ready robot_id=0 camera=sim" "$tmp/log"
 awk -v min_fps="$min_fps" -v min_balls="$min_balls" '/ status / {
        for (i = 1; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }
