@@ -15,7 +15,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <opencv2/core/utility.hpp>
@@ -23,6 +22,7 @@
 #include <opencv2/objdetect.hpp>
 
 #include "render/renderer.hpp"
+#include "settings/list.hpp"
 #include "vision/detector/detector.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 #include "world/world_generator.hpp"
@@ -74,9 +74,7 @@ int main(int argc, char** argv) {
     }
   }
   cv::setNumThreads(1);  // one core, both sides
-  std::vector<std::string> names;
-  std::stringstream cs(classes);
-  for (std::string c; std::getline(cs, c, ',');) names.push_back(c);
+  const std::vector<std::string> names = settings::split_list(classes);
   const vision::Detector detector = vision::Detector::load(models, names);
   std::vector<cv::CascadeClassifier> theirs;
   for (const auto& n : names) theirs.emplace_back((std::filesystem::path(models) / n / "cascade.xml").string());

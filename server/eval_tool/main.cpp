@@ -21,6 +21,7 @@
 
 #include "camera/head_geometry.hpp"
 #include "cli/standard_options.hpp"
+#include "settings/list.hpp"
 #include "eval_tool/colour_eval.hpp"
 #include "eval_tool/detection_eval.hpp"
 #include "vision/dataset/sim_manifest.hpp"
@@ -131,17 +132,11 @@ int main(int argc, char** argv) {
   try {
     if (command == "colour") {
       if (train.empty() || dataset.empty()) throw std::invalid_argument("colour needs --train and --dataset");
-      std::vector<std::string> ks;
-      std::stringstream kss(kernels);
-      for (std::string k; std::getline(kss, k, ',');) ks.push_back(k);
-      return eval::run_colour(train, dataset, ks, static_cast<int>(colour_images), json);
+      return eval::run_colour(train, dataset, settings::split_list(kernels), static_cast<int>(colour_images), json);
     }
     if (command != "detection") throw std::invalid_argument("unknown command '" + command + "' (detection | colour)");
     if (dataset.empty() || models.empty()) throw std::invalid_argument("--dataset and --models are required");
-    std::vector<std::string> names;
-    std::stringstream cs(classes);
-    for (std::string c; std::getline(cs, c, ',');) names.push_back(c);
-    vision::Detector detector = vision::Detector::load(models, names);
+    vision::Detector detector = vision::Detector::load(models, settings::split_list(classes));
     detector.set_camera(camera::CameraModel(intrinsics));
     const auto images = vision::read_voc(dataset);
     const auto facts = vision::read_sim_manifest(dataset);

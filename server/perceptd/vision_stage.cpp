@@ -1,11 +1,11 @@
 #include "perceptd/vision_stage.hpp"
 
 #include <chrono>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "frame_text/names.hpp"
+#include "settings/list.hpp"
 
 namespace percept::perceptd {
 
@@ -21,21 +21,8 @@ void VisionConfig::register_all(settings::Registry& r) {
   r.add("vision.prior_tolerance", &prior_tolerance, "box heights allowed off the ground prior (fraction)");
 }
 
-namespace {
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string x; std::getline(ss, x, ',');) {
-    if (!x.empty()) out.push_back(x);
-  }
-  return out;
-}
-
-}  // namespace
-
 VisionStage::VisionStage(const VisionConfig& c, const camera::Intrinsics& k, const camera::HeadGeometry& head)
-    : config_(c), camera_(k), head_(head), detector_(vision::Detector::load(c.models_dir, split(c.models))) {
+    : config_(c), camera_(k), head_(head), detector_(vision::Detector::load(c.models_dir, settings::split_list(c.models))) {
   detector_.set_camera(camera_);
   options_.scan.min_size = {static_cast<int>(c.min_size_px), static_cast<int>(c.min_size_px)};
   options_.scan.scale_factor = c.scale_factor;

@@ -24,6 +24,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli/standard_options.hpp"
+#include "settings/list.hpp"
 #include "train_tool/training_set.hpp"
 #include "version/version.hpp"
 #include "vision/detector/team_classifier.hpp"
@@ -88,15 +89,6 @@ struct TrainSettings {
     head.register_all(r, "head.");
   }
 };
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string x; std::getline(ss, x, ',');) {
-    if (!x.empty()) out.push_back(x);
-  }
-  return out;
-}
 
 void print_stage(const vision::StageReport& s) {
   if (s.stats.stumps == 0) {
@@ -184,7 +176,7 @@ int main(int argc, char** argv) {
     if (ts.outside < 0 || ts.outside > 0.9) throw std::invalid_argument("train.outside must be within 0..0.9");
     const auto t0 = std::chrono::steady_clock::now();
     train::GatherOptions g;
-    g.voc_names = ts.voc_names.empty() ? std::vector<std::string>{cls} : split(ts.voc_names);
+    g.voc_names = ts.voc_names.empty() ? std::vector<std::string>{cls} : settings::split_list(ts.voc_names);
     if (ts.window_aspect < 0.25 || ts.window_aspect > 6) throw std::invalid_argument("train.window_aspect must be within 0.25..6");
     g.window = {static_cast<int>(std::lround(ts.window_px * ts.window_aspect)), static_cast<int>(ts.window_px)};
     g.margin = ts.margin;

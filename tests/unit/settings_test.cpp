@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "perceptd/config.hpp"
+#include "settings/list.hpp"
 #include "settings/registry.hpp"
 
 namespace percept::settings {
@@ -119,6 +120,12 @@ TEST(Settings, ShippedPerceptdConfigIsTheDocumentedDefault) {
   shipped.erase(0, shipped.find('\n') + 1);
   EXPECT_EQ(shipped, r.to_yaml())
       << "regenerate it: perceptd --print-config > server/perceptd/perceptd.yaml";
+}
+
+TEST(SplitList, SplitsAtCommasAndDropsEmptyItems) {
+  EXPECT_EQ(split_list("ball,robot,goal"), (std::vector<std::string>{"ball", "robot", "goal"}));
+  EXPECT_EQ(split_list(",ball,,robot,"), (std::vector<std::string>{"ball", "robot"}));
+  EXPECT_TRUE(split_list("").empty());
 }
 
 }  // namespace
