@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/haar/model_file.hpp"
+
 namespace percept::vision {
 
 std::string colour_class_name(ColourClass c) {
@@ -95,13 +97,7 @@ void ColourClassifier::save(const std::string& path) const {
 }
 
 void ColourClassifier::load(const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path + ": not a readable colour table (" + e.msg + ")");
-  }
-  if (!fs.isOpened()) throw std::runtime_error(path + ": cannot open the colour table");
+  const cv::FileStorage fs = open_model_file(path, "colour table");
   cv::Mat t;
   try {
     fs["percept_colour_table"] >> t;

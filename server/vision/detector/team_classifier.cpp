@@ -5,6 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/haar/model_file.hpp"
+
 namespace percept::vision {
 
 cv::Mat TeamClassifier::features(const cv::Mat& bgr) {
@@ -70,13 +72,7 @@ void TeamClassifier::save(const std::string& path) const {
 }
 
 void TeamClassifier::load(const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path + ": not a readable team classifier (" + e.msg + ")");
-  }
-  if (!fs.isOpened()) throw std::runtime_error(path + ": cannot open the team classifier");
+  const cv::FileStorage fs = open_model_file(path, "team classifier");
   auto svm = cv::ml::SVM::create();
   std::vector<std::string> names;
   try {

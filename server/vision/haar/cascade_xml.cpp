@@ -4,6 +4,8 @@
 
 #include <opencv2/core/persistence.hpp>
 
+#include "vision/haar/model_file.hpp"
+
 namespace percept::vision {
 
 void write_cascade_xml(const Cascade& c, const std::string& path) {
@@ -39,13 +41,7 @@ void write_cascade_xml(const Cascade& c, const std::string& path) {
 }
 
 Cascade read_cascade_xml(const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path + ": not a readable cascade file (" + e.msg + ")");
-  }
-  if (!fs.isOpened()) throw std::runtime_error(path + ": cannot open the cascade file");
+  const cv::FileStorage fs = open_model_file(path, "cascade file");
   const cv::FileNode root = fs["cascade"];
   const auto fail = [&](const std::string& why) { return std::runtime_error(path + ": " + why); };
   if (root.empty()) throw fail("no <cascade> element");

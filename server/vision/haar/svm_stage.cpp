@@ -7,6 +7,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include "vision/haar/model_file.hpp"
+
 namespace percept::vision {
 
 cv::Mat window_features(const cv::Mat& bgr) {
@@ -105,13 +107,7 @@ void SvmStage::save(const std::string& path) const {
 }
 
 void SvmStage::load(const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path + ": not a readable SVM stage (" + e.msg + ")");
-  }
-  if (!fs.isOpened()) throw std::runtime_error(path + ": cannot open the SVM stage");
+  const cv::FileStorage fs = open_model_file(path, "SVM stage");
   auto svm = cv::ml::SVM::create();
   try {
     svm->read(fs.root());
