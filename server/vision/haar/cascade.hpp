@@ -12,6 +12,7 @@
 // - a stump adds `left` if the value is below its threshold, else `right`;
 // - a stage passes when its sum reaches the stage threshold.
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -39,13 +40,29 @@ struct Cascade {
   std::vector<Stage> stages;
 
   // The factor a raw feature value is multiplied by at this window, or 0
-  // if OpenCV would reject the window as flat.
-  float norm_factor(const IntegralImage& ii, cv::Point origin) const;
+  // if OpenCV would reject the window as flat. Inline: a scan calls it for
+  // every window, and most windows on a carpet are flat.
+  float norm_factor(const IntegralImage& ii, cv::Point origin) const {
+    const cv::Rect r(origin.x + 1, origin.y + 1, window.width - 2, window.height - 2);
+    const double area = r.area();
+    const double s = static_cast<double>(ii.sum(r));
+    const double nf = area * ii.squared_sum(r) - s * s;
+    // Clearly flat: rejected without the square root (the exact test,
+    // OpenCV's in float, is below).
+    if (nf < 99.0 * area * area) return 0;
+    const float f = static_cast<float>(1.0 / std::sqrt(nf));
+    return area * f < 1e-1 ? f : 0.0f;  // OpenCV: contrast above 10 grey levels, else rejected
+  }
   // Normalised feature value.
   float feature_value(int feature, const IntegralImage& ii, cv::Point origin, float norm) const;
   // Number of stages passed (== stages.size() when the window is accepted);
   // -1 for a flat window.
-  int stages_passed(const IntegralImage& ii, cv::Point origin) const;
+  int stages_passed(const IntegralImage& ii, cv::Point origin) const {
+    const float norm = norm_factor(ii, origin);
+    return norm == 0 ? -1 : stages_passed(ii, origin, norm);
+  }
+  // The same for a window whose norm factor is known (and not 0).
+  int stages_passed(const IntegralImage& ii, cv::Point origin, float norm) const;
   bool accepts(const IntegralImage& ii, cv::Point origin) const {
     return stages_passed(ii, origin) == static_cast<int>(stages.size());
   }

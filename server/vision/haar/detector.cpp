@@ -19,21 +19,8 @@ void scan_band(const Cascade& c, const cv::Mat& band, double s, cv::Point origin
   const cv::Size win(static_cast<int>(std::lround(c.window.width * s)), static_cast<int>(std::lround(c.window.height * s)));
   y0 = std::max(y0, 0);
   y1 = std::min(y1, band.rows - c.window.height);
-  // Most windows are flat (carpet): rejected here, inline, when clearly so;
-  // the rest go through Cascade::stages_passed, whose exact test decides.
-  const double area = static_cast<double>(c.window.width - 2) * (c.window.height - 2);
-  const double flat_below = 99.0 * area * area;
   for (int y = y0; y <= y1; y += step) {
     for (int x = 0; x + c.window.width <= band.cols; x += step) {
-      const cv::Rect inner(x + 1, y + 1, c.window.width - 2, c.window.height - 2);
-      const double sum = static_cast<double>(ii.sum(inner));
-      if (area * ii.squared_sum(inner) - sum * sum < flat_below) {
-        if (stats) {
-          ++stats->windows;
-          ++stats->flat;
-        }
-        continue;
-      }
       const int passed = c.stages_passed(ii, {x, y});
       if (stats) {
         ++stats->windows;
