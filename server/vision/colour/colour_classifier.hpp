@@ -34,7 +34,6 @@ class ColourClassifier {
   void train(const cv::Mat& ycc, const cv::Mat& labels, SvmKernel kernel);
   // Per-pixel classes (CV_8U, ColourClass values) of a BGR image.
   cv::Mat classify(const cv::Mat& bgr) const;
-  ColourClass classify_ycc(const cv::Vec3b& ycc) const { return static_cast<ColourClass>(lut_[index(ycc)]); }
 
   void save(const std::string& path) const;
   void load(const std::string& path);  // throws std::runtime_error naming the file

@@ -14,16 +14,6 @@ Channel parse_channel(const std::string& n) {
   throw std::invalid_argument("unknown channel '" + n + "' (grey | y | cr | cb)");
 }
 
-std::string channel_name(Channel c) {
-  switch (c) {
-    case Channel::kGrey: return "grey";
-    case Channel::kY: return "y";
-    case Channel::kCr: return "cr";
-    case Channel::kCb: return "cb";
-  }
-  return "grey";
-}
-
 cv::Mat channel_of(const cv::Mat& bgr, Channel c, cv::Mat* ycc) {
   cv::Mat out;
   if (c == Channel::kGrey) {

@@ -15,7 +15,6 @@ namespace percept::vision {
 
 enum class Channel { kGrey, kY, kCr, kCb };
 Channel parse_channel(const std::string& name);  // grey | y | cr | cb; throws std::invalid_argument
-std::string channel_name(Channel c);
 // CV_8UC1. `ycc` (may be null) keeps the YCrCb conversion for the next
 // channel of the same image.
 cv::Mat channel_of(const cv::Mat& bgr, Channel c, cv::Mat* ycc = nullptr);

@@ -119,6 +119,9 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
                                         std::vector<ModelStats>* stats) const {
   std::map<Channel, cv::Mat> channels;  // each converted once per frame
   cv::Mat ycc;
+  const camera::CameraModel camera = camera_.intrinsics().width_px == bgr.cols && camera_.intrinsics().height_px == bgr.rows
+                                         ? camera_
+                                         : camera::CameraModel(camera_.intrinsics().resized(bgr.cols, bgr.rows));
   const cv::Rect image({0, 0}, bgr.size());
   std::vector<Detection> out;
   if (stats) stats->clear();
@@ -128,10 +131,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     so.outside = m.info.outside;
     std::shared_ptr<const GroundPrior> prior;
     if (o.ground_prior && pose && m.info.object_size_cm > 0) {
-      prior = prior_for(static_cast<std::size_t>(&m - models_.data()),
-                        camera_.intrinsics().width_px == bgr.cols ? camera_
-                                                                   : camera::CameraModel(camera_.intrinsics().resized(bgr.cols, bgr.rows)),
-                        *pose);
+      prior = prior_for(static_cast<std::size_t>(&m - models_.data()), camera, *pose);
       const double margin = m.info.margin, tol = o.prior_tolerance, outside = m.info.outside;
       so.rows = [&prior, margin, tol, outside](double window_px) {
         return prior->window_rows(window_px, window_px / (1 + margin), tol, static_cast<int>(std::lround(outside * window_px)));

@@ -14,8 +14,6 @@ Shape parse_shape(const std::string& n) {
   throw std::invalid_argument("unknown shape '" + n + "' (box | sphere)");
 }
 
-std::string shape_name(Shape s) { return s == Shape::kSphere ? "sphere" : "box"; }
-
 namespace {
 
 struct Span {

@@ -26,7 +26,6 @@ namespace percept::vision {
 // line: the ball).
 enum class Shape { kBox, kSphere };
 Shape parse_shape(const std::string& name);  // box | sphere; throws std::invalid_argument
-std::string shape_name(Shape s);
 
 struct Profile {
   Shape shape = Shape::kBox;
