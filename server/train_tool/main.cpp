@@ -54,6 +54,7 @@ struct TrainSettings {
   std::uint32_t svm_negatives = 2500;
   std::uint32_t svm_positives = 2000;
   double svm_min_hit_rate = 0.99;
+  std::uint32_t svm_window_px = 24;
   std::uint32_t min_box_px = 8;
   double margin = 0.15;
   double outside = 0;
@@ -78,6 +79,9 @@ struct TrainSettings {
     r.add("train.svm_negatives", &svm_negatives, "most cascade false alarms (window groups) the SVM stage trains on");
     r.add("train.svm_positives", &svm_positives, "most object crops the SVM stage trains on (fewer: a smaller model)");
     r.add("train.svm_min_hit_rate", &svm_min_hit_rate, "the SVM stage's threshold keeps this share of held-out objects");
+    r.add("train.svm_window_px", &svm_window_px,
+          "height of the window the SVM stage's features are taken from; its width follows train.window_aspect "
+          "(both in 6 px HOG cells)");
     r.add("train.min_box_px", &min_box_px, "objects smaller than this (height) are not used");
     r.add("train.margin", &margin, "crop margin round an object's box, as a fraction of its size");
     r.add("train.outside", &outside, "share of a crop that may pass the image edge (objects the edge cuts); 0: whole objects only");
@@ -235,7 +239,7 @@ int main(int argc, char** argv) {
       if (positives.size() > ts.svm_positives) positives.resize(ts.svm_positives);
       std::fprintf(stderr, "svm: %zu positives (of %zu cascade windows on objects and %zu object crops), %zu negatives "
                    "(the cascade's false alarms)\n", positives.size(), cw.hits.size(), set.colour_positives.size(), negatives.size());
-      vision::SvmStage svm;
+      vision::SvmStage svm(vision::feature_window(ts.window_aspect, static_cast<int>(ts.svm_window_px)));
       sr = svm.train(positives, negatives, ts.svm_min_hit_rate);
       std::fprintf(stderr, "svm: held out: hit rate %.4f, false alarms %.3f at threshold %.3f\n", sr.held_out_hit_rate,
                    sr.held_out_false_alarm, sr.threshold);

@@ -12,6 +12,7 @@ struct CommandOptions {
   std::string out;
   std::uint32_t count = 600;
   std::vector<double> lux{570, 660, 780, 800, 920, 970};
+  double goal_views = 0;  // dataset: share of images facing a goal
   std::vector<double> tilts{20, 35, 50, 65};
   std::string scenario;
   double fps = 30;

@@ -30,7 +30,9 @@ int run_dataset(const SimSettings& s, const CommandOptions& o) {
       for (int k = r.start; k < r.end; ++k) {
         const std::uint32_t i = start + static_cast<std::uint32_t>(k);
         const std::uint64_t seed = static_cast<std::uint64_t>(s.seed) * 1'000'003ULL + i;
-        const World w = random_world(seed, {}, s.field);
+        RandomWorldOptions world_options;
+        world_options.goal_view_probability = o.goal_views;
+        const World w = random_world(seed, world_options, s.field);
         RenderOptions opt = s.render;
         opt.lux = o.lux[i % o.lux.size()];
         opt.threads = 1;

@@ -1,5 +1,5 @@
 // percept-sim: labelled images from the simulated world.
-//   percept-sim dataset --out DIR [--count N] [--lux 570,660,...]
+//   percept-sim dataset --out DIR [--count N] [--lux 570,660,...] [--goal-views P]
 //   percept-sim calibration-map --out DIR [--tilts 20,35,50,65] [--no-images]
 //   percept-sim video --out DIR|FILE.avi [--scenario FILE] [--fps F] [--duration S]
 //   percept-sim frame --out FILE.png [--lux L] [--random]
@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
       ("out,o", po::value(&o.out)->value_name("PATH"), "output folder (video: or a file ending in .avi)")
       ("count", po::value(&o.count)->default_value(600), "dataset: number of images")
       ("lux", po::value(&lux)->default_value(lux), "dataset: illumination levels, cycled")
+      ("goal-views", po::value(&o.goal_views)->default_value(0.0),
+       "dataset: share 0..1 of images whose camera faces a goal (0: goals only where the random pose shows them)")
       ("tilts", po::value(&tilts)->default_value(tilts), "calibration-map: head tilts in degrees")
       ("no-images", "calibration-map: the tables only")
       ("random", "frame: the random world of --set seed=N instead of the demo world")
@@ -63,6 +65,7 @@ int main(int argc, char** argv) {
     o.images = !vm.count("no-images");
     o.random = vm.count("random") > 0;
     if (o.out.empty()) throw std::invalid_argument("--out is required");
+    if (!(o.goal_views >= 0 && o.goal_views <= 1)) throw std::invalid_argument("--goal-views must be 0..1");
     if (command == "dataset") return run_dataset(settings, o);
     if (command == "calibration-map") return run_calibration_map(settings, o);
     if (command == "video") return run_video(settings, o);

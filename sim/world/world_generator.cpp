@@ -85,6 +85,11 @@ World random_world(std::uint64_t seed, const RandomWorldOptions& o, const FieldS
   w.self.team = u(rng) < 0.5 ? Team::kYellow : Team::kBlue;
   w.self.pan_deg = (u(rng) * 2 - 1) * 30;
   w.self.tilt_deg = 12 + u(rng) * 43;  // 12..55 degrees
+  if (o.goal_view_probability > 0 && u(rng) < o.goal_view_probability) {
+    const double goal_x = (u(rng) < 0.5 ? -1 : 1) * L;
+    const double to_goal = std::atan2(-w.self.pose.y_cm, goal_x - w.self.pose.x_cm) * 180 / M_PI;
+    w.self.pose.heading_deg = to_goal - w.self.pan_deg + (u(rng) * 2 - 1) * 15;
+  }
   const double a0 = (w.self.pose.heading_deg + w.self.pan_deg) * M_PI / 180;
   // Something in view: along the camera's direction, 15..200 cm out.
   const auto in_view = [&](double spread_deg, double near, double far) {

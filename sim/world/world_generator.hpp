@@ -18,6 +18,10 @@ struct RandomWorldOptions {
   int obstacles_max = 1;
   int distractors_max = 4;
   double ball_moving_probability = 0.3;  // the ball rolls (motion blur)
+  // Share of worlds whose camera faces one of the goals (15 degrees either
+  // side of its mouth centre): goals are otherwise in few images. At 0 the
+  // worlds are those of earlier versions, seed for seed.
+  double goal_view_probability = 0;
 };
 
 // Same seed, same world. The head pose is drawn too (pan -30..30, tilt

@@ -60,6 +60,34 @@ TEST(SvmStage, SeparatesObjectsFromClutterAndSurvivesSaveAndLoad) {
   EXPECT_THROW(back.load(path), std::runtime_error);
 }
 
+// A wide model's features keep its aspect: a 54x18 feature window has 8x2
+// HOG blocks of 36 values, and the file carries the window back.
+TEST(SvmStage, AWideFeatureWindowKeepsItsShapeThroughSaveAndLoad) {
+  EXPECT_EQ(feature_window(1.0), cv::Size(24, 24));
+  EXPECT_EQ(feature_window(3.0, 18), cv::Size(54, 18));
+  EXPECT_EQ(feature_window(0.2, 10), cv::Size(12, 12));
+  EXPECT_THROW(SvmStage(cv::Size(20, 18)), std::invalid_argument);
+  cv::RNG rng(5);
+  std::vector<cv::Mat> pos, neg;
+  for (int i = 0; i < 30; ++i) {
+    cv::Mat p, n;
+    cv::hconcat(std::vector<cv::Mat>{window(true, rng), window(true, rng), window(true, rng)}, p);
+    cv::hconcat(std::vector<cv::Mat>{window(false, rng), window(false, rng), window(false, rng)}, n);
+    pos.push_back(p);
+    neg.push_back(n);
+  }
+  SvmStage svm(feature_window(3.0, 18));
+  EXPECT_EQ(svm.features(pos[0]).cols, 8 * 2 * 36 + 16);
+  svm.train(pos, neg);
+  const std::string path = (std::filesystem::temp_directory_path() / ("percept-svm-wide-" + std::to_string(::getpid()) + ".yml")).string();
+  svm.save(path);
+  SvmStage back;
+  back.load(path);
+  EXPECT_EQ(back.window(), cv::Size(54, 18));
+  EXPECT_FLOAT_EQ(static_cast<float>(back.decision(pos[1])), static_cast<float>(svm.decision(pos[1])));
+  std::filesystem::remove(path);
+}
+
 std::string load_error(const std::string& dir) {
   try {
     Detector::load(dir, {"ball"});

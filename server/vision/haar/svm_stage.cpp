@@ -5,25 +5,37 @@
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/objdetect.hpp>
 
 #include "vision/haar/model_file.hpp"
 
 namespace percept::vision {
 
-cv::Mat window_features(const cv::Mat& bgr) {
-  static const cv::HOGDescriptor hog(cv::Size(24, 24), cv::Size(12, 12), cv::Size(6, 6), cv::Size(6, 6), 9);
+cv::Size feature_window(double aspect, int height_px) {
+  const auto cells = [](double px) { return std::max(12, 6 * static_cast<int>(std::lround(px / 6))); };
+  return {cells(height_px * aspect), cells(height_px)};
+}
+
+SvmStage::SvmStage(cv::Size window)
+    : hog_(std::make_shared<const cv::HOGDescriptor>(window, cv::Size(12, 12), cv::Size(6, 6), cv::Size(6, 6), 9)) {
+  if (window.width < 12 || window.height < 12 || window.width % 6 || window.height % 6) {
+    throw std::invalid_argument("SVM feature window must be 12 px or more a side, in steps of 6 px");
+  }
+}
+
+cv::Mat SvmStage::features(const cv::Mat& bgr) const {
+  const cv::Size size = hog_->winSize;
   cv::Mat w, grey, ycc;
-  cv::resize(bgr, w, {24, 24}, 0, 0, cv::INTER_AREA);
+  cv::resize(bgr, w, size, 0, 0, cv::INTER_AREA);
   cv::cvtColor(w, grey, cv::COLOR_BGR2GRAY);
   std::vector<float> h;
-  hog.compute(grey, h);
+  hog_->compute(grey, h);
   cv::cvtColor(w, ycc, cv::COLOR_BGR2YCrCb);
   float hist[16] = {};
+  const float share = 1.0f / static_cast<float>(size.area());
   for (int r = 0; r < ycc.rows; ++r) {
     for (int c = 0; c < ycc.cols; ++c) {
       const auto& p = ycc.at<cv::Vec3b>(r, c);
-      hist[(p[1] >> 6) * 4 + (p[2] >> 6)] += 1.0f / (24 * 24);
+      hist[(p[1] >> 6) * 4 + (p[2] >> 6)] += share;
     }
   }
   cv::Mat out(1, static_cast<int>(h.size()) + 16, CV_32F);
@@ -38,17 +50,17 @@ SvmStage::Report SvmStage::train(const std::vector<cv::Mat>& pos, const std::vec
   cv::Mat x, y, held_pos, held_neg;
   for (std::size_t i = 0; i < pos.size(); ++i) {
     if (i % 5 == 4) {
-      held_pos.push_back(window_features(pos[i]));
+      held_pos.push_back(features(pos[i]));
     } else {
-      x.push_back(window_features(pos[i]));
+      x.push_back(features(pos[i]));
       y.push_back(1);
     }
   }
   for (std::size_t i = 0; i < neg.size(); ++i) {
     if (i % 5 == 4) {
-      held_neg.push_back(window_features(neg[i]));
+      held_neg.push_back(features(neg[i]));
     } else {
-      x.push_back(window_features(neg[i]));
+      x.push_back(features(neg[i]));
       y.push_back(-1);
     }
   }
@@ -92,7 +104,7 @@ SvmStage::Report SvmStage::train(const std::vector<cv::Mat>& pos, const std::vec
 double SvmStage::decision(const cv::Mat& bgr) const {
   if (!trained()) throw std::logic_error("SvmStage used before training or loading");
   cv::Mat out;
-  svm_->predict(window_features(bgr), out, cv::ml::StatModel::RAW_OUTPUT);
+  svm_->predict(features(bgr), out, cv::ml::StatModel::RAW_OUTPUT);
   return sign_ * out.at<float>(0) - threshold_;
 }
 
@@ -103,7 +115,8 @@ void SvmStage::save(const std::string& path) const {
   cv::FileStorage fs(path, cv::FileStorage::WRITE);
   if (!fs.isOpened()) throw std::runtime_error(path + ": cannot write the SVM stage");
   svm_->write(fs);
-  fs << "percept_decision_sign" << sign_ << "percept_threshold" << threshold_;
+  fs << "percept_decision_sign" << sign_ << "percept_threshold" << threshold_ << "percept_feature_window" << "["
+     << hog_->winSize.width << hog_->winSize.height << "]";
 }
 
 void SvmStage::load(const std::string& path) {
@@ -114,7 +127,18 @@ void SvmStage::load(const std::string& path) {
   } catch (const cv::Exception& e) {
     throw std::runtime_error(path + ": not an SVM (" + e.msg + ")");
   }
-  if (!svm->isTrained() || svm->getVarCount() != window_features(cv::Mat(24, 24, CV_8UC3, cv::Scalar::all(0))).cols) {
+  cv::Size window{24, 24};
+  if (!fs["percept_feature_window"].empty()) {
+    const cv::FileNode n = fs["percept_feature_window"];
+    if (!n.isSeq() || n.size() != 2) throw std::runtime_error(path + ": percept_feature_window must be [width, height]");
+    window = {static_cast<int>(n[0]), static_cast<int>(n[1])};
+  }
+  try {
+    *this = SvmStage(window);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  if (!svm->isTrained() || svm->getVarCount() != features(cv::Mat(window, CV_8UC3, cv::Scalar::all(0))).cols) {
     throw std::runtime_error(path + ": not an SVM stage for these window features");
   }
   svm_ = svm;

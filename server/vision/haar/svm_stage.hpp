@@ -3,25 +3,36 @@
 // again at every window the boosted stages accept and rejects their false
 // alarms.
 //
-// Its features, from the colour window resized to 24x24:
+// Its features, from the colour window resized to the feature window
+// (24x24 by default; wide models keep their aspect, e.g. 54x18 for goals):
 // - a HOG descriptor of the grey window (6 px cells, 12 px blocks, 9
-//   orientations: 324 values): the shape the Haar stages only sample;
+//   orientations: 324 values at 24x24): the shape the Haar stages only
+//   sample;
 // - a 4x4 histogram of Cr and Cb (16 values): the colour the grey cascade
 //   cannot see (an orange ball against orange-ish things off the field, the
 //   team colour of a robot's marker).
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/ml.hpp>
+#include <opencv2/objdetect.hpp>
 
 namespace percept::vision {
 
-cv::Mat window_features(const cv::Mat& bgr_window);  // 1 x 340, CV_32F
+// The feature window for a model window of this aspect (width / height)
+// whose height is `height_px`: both sides rounded to the 6 px cell, 12 px
+// at least.
+cv::Size feature_window(double aspect, int height_px = 24);
 
 class SvmStage {
  public:
+  explicit SvmStage(cv::Size feature_window = {24, 24});
+  cv::Size window() const { return hog_->winSize; }
+  cv::Mat features(const cv::Mat& bgr_window) const;  // 1 x N, CV_32F
+
   // Trains with C and gamma cross-validated over a coarse grid
   // (cv::ml::SVM::trainAuto) on four fifths of the windows, then lowers the
   // decision threshold (never raises it) until `min_hit_rate` of the
@@ -39,11 +50,13 @@ class SvmStage {
   static double confidence(double decision);
 
   void save(const std::string& path) const;
-  // Throws std::runtime_error naming the file when it is missing or not an SVM.
+  // Throws std::runtime_error naming the file when it is missing or not an
+  // SVM. The feature window is the file's (24x24 for files without one).
   void load(const std::string& path);
   bool trained() const { return svm_ && svm_->isTrained(); }
 
  private:
+  std::shared_ptr<const cv::HOGDescriptor> hog_;
   cv::Ptr<cv::ml::SVM> svm_;
   double sign_ = 1;  // OpenCV's decision sign depends on the label order
   double threshold_ = 0;
