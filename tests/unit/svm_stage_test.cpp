@@ -49,6 +49,20 @@ TEST(SvmStage, SeparatesObjectsFromClutterAndSurvivesSaveAndLoad) {
   SvmStage back;
   back.load(path);
   EXPECT_FLOAT_EQ(static_cast<float>(back.decision(probe)), static_cast<float>(svm.decision(probe)));
+  {
+    // Our decision function is OpenCV's, evaluated in one product.
+    const cv::FileStorage fs(path, cv::FileStorage::READ);
+    auto cv_svm = cv::ml::SVM::create();
+    cv_svm->read(fs.root());
+    const double sign = fs["percept_decision_sign"], threshold = fs["percept_threshold"];
+    EXPECT_EQ(back.support_vectors(), cv_svm->getSupportVectors().rows);
+    for (int i = 0; i < 20; ++i) {
+      const cv::Mat w = window(i % 2 == 0, rng);
+      cv::Mat raw;
+      cv_svm->predict(back.features(w), raw, cv::ml::StatModel::RAW_OUTPUT);
+      EXPECT_NEAR(back.decision(w), sign * raw.at<float>(0) - threshold, 1e-4);
+    }
+  }
   std::ofstream(path) << "%YAML:1.0\nnot_an_svm: 3\n";
   try {
     back.load(path);

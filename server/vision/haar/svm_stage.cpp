@@ -73,19 +73,22 @@ SvmStage::Report SvmStage::train(const std::vector<cv::Mat>& pos, const std::vec
   // are L2-normalised, so squared distances between windows are of order
   // 1..10 and gamma beyond 0.01..1 only under- or over-fits.
   svm_->trainAuto(data, 3, cv::ml::ParamGrid(0.5, 100, 4), cv::ml::ParamGrid(0.01, 1.5, 3));
+  keep_decision_function();
   // Which way is "object"? OpenCV's raw output sign depends on the label
   // order: make the positives' mean decision positive.
-  cv::Mat out;
-  svm_->predict(x, out, cv::ml::StatModel::RAW_OUTPUT);
+  const auto raw = [&](const cv::Mat& f) {
+    std::vector<double> d;
+    for (int i = 0; i < f.rows; ++i) d.push_back(raw_decision(f.row(i)));
+    return d;
+  };
+  const std::vector<double> dx = raw(x);
   double pos_mean = 0, neg_mean = 0;
-  for (int i = 0; i < out.rows; ++i) (y.at<int>(i) > 0 ? pos_mean : neg_mean) += out.at<float>(i);
+  for (int i = 0; i < x.rows; ++i) (y.at<int>(i) > 0 ? pos_mean : neg_mean) += dx[static_cast<std::size_t>(i)];
   sign_ = pos_mean > neg_mean ? 1.0 : -1.0;
   threshold_ = 0;
   const auto decisions = [&](const cv::Mat& f) {
-    cv::Mat o;
-    svm_->predict(f, o, cv::ml::StatModel::RAW_OUTPUT);
-    std::vector<double> d;
-    for (int i = 0; i < o.rows; ++i) d.push_back(sign_ * o.at<float>(i));
+    std::vector<double> d = raw(f);
+    for (double& v : d) v *= sign_;
     return d;
   };
   Report r;
@@ -101,11 +104,31 @@ SvmStage::Report SvmStage::train(const std::vector<cv::Mat>& pos, const std::vec
   return r;
 }
 
+void SvmStage::keep_decision_function() {
+  const cv::Mat sv = svm_->getSupportVectors();
+  cv::Mat alpha, index;
+  rho_ = static_cast<float>(svm_->getDecisionFunction(0, alpha, index));
+  gamma_ = static_cast<float>(svm_->getGamma());
+  sv_.resize(index.rows * index.cols, sv.cols);
+  alpha_.resize(sv_.rows());
+  for (int i = 0; i < sv_.rows(); ++i) {
+    const int k = index.at<int>(i);
+    for (int j = 0; j < sv.cols; ++j) sv_(i, j) = sv.at<float>(k, j);
+    alpha_(i) = static_cast<float>(alpha.at<double>(i));
+  }
+  sv_norm2_ = sv_.rowwise().squaredNorm();
+}
+
+double SvmStage::raw_decision(const cv::Mat& f) const {
+  const Eigen::Map<const Eigen::VectorXf> x(f.ptr<float>(), f.cols);
+  // |x - sv|^2 = |x|^2 + |sv|^2 - 2 sv.x, clamped at 0 against rounding.
+  const Eigen::VectorXf d2 = ((sv_norm2_ - 2.0f * (sv_ * x)).array() + x.squaredNorm()).cwiseMax(0.0f);
+  return static_cast<double>(alpha_.dot((-gamma_ * d2.array()).exp().matrix())) - rho_;
+}
+
 double SvmStage::decision(const cv::Mat& bgr) const {
   if (!trained()) throw std::logic_error("SvmStage used before training or loading");
-  cv::Mat out;
-  svm_->predict(features(bgr), out, cv::ml::StatModel::RAW_OUTPUT);
-  return sign_ * out.at<float>(0) - threshold_;
+  return sign_ * raw_decision(features(bgr)) - threshold_;
 }
 
 double SvmStage::confidence(double d) { return 1.0 / (1.0 + std::exp(-2.0 * d)); }
@@ -142,6 +165,8 @@ void SvmStage::load(const std::string& path) {
     throw std::runtime_error(path + ": not an SVM stage for these window features");
   }
   svm_ = svm;
+  if (svm_->getKernelType() != cv::ml::SVM::RBF) throw std::runtime_error(path + ": not an RBF SVM");
+  keep_decision_function();
   sign_ = fs["percept_decision_sign"].empty() ? 1.0 : static_cast<double>(fs["percept_decision_sign"]);
   threshold_ = fs["percept_threshold"].empty() ? 0.0 : static_cast<double>(fs["percept_threshold"]);
 }

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <opencv2/ml.hpp>
 #include <opencv2/objdetect.hpp>
@@ -54,9 +55,19 @@ class SvmStage {
   // SVM. The feature window is the file's (24x24 for files without one).
   void load(const std::string& path);
   bool trained() const { return svm_ && svm_->isTrained(); }
+  int support_vectors() const { return static_cast<int>(sv_.rows()); }
 
  private:
+  // The trained SVM's decision function, kept for evaluating it in one
+  // matrix-vector product (cv::ml::SVM::predict takes five times longer
+  // for one window): sum_i alpha_i exp(-gamma |x - sv_i|^2) - rho.
+  void keep_decision_function();
+  double raw_decision(const cv::Mat& features) const;
+
   std::shared_ptr<const cv::HOGDescriptor> hog_;
+  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> sv_;
+  Eigen::VectorXf sv_norm2_, alpha_;
+  float gamma_ = 0, rho_ = 0;
   cv::Ptr<cv::ml::SVM> svm_;
   double sign_ = 1;  // OpenCV's decision sign depends on the label order
   double threshold_ = 0;

@@ -1,0 +1,79 @@
+// The detector's last stage, piece by piece: the window features (resize,
+// HOG, colour histogram) and the RBF SVM's decision, per shipped model, on
+// crops of a simulated 640x480 frame. Google Benchmark; run from the
+// repository root (or pass --models DIR first).
+//   svm_stage_bench [--models DIR (models)] [benchmark flags]
+
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include "render/renderer.hpp"
+#include "vision/haar/svm_stage.hpp"
+#include "world/world_generator.hpp"
+
+using namespace percept;
+
+namespace {
+
+std::string models_dir = "models";
+
+const cv::Mat& frame() {
+  static const cv::Mat image = [] {
+    sim::RenderOptions o;
+    o.threads = 1;
+    return sim::Renderer({}, {}, sim::FieldSpec{}).render(sim::random_world(11), o, 11).image;
+  }();
+  return image;
+}
+
+// Crops the size of the model's feature window times 1.6, spread over the frame.
+std::vector<cv::Mat> crops(cv::Size feature_window) {
+  std::vector<cv::Mat> out;
+  const cv::Size size(feature_window.width * 8 / 5, feature_window.height * 8 / 5);
+  for (int i = 0; i < 16; ++i) {
+    const cv::Point at((i * 37) % (frame().cols - size.width), (i * 53) % (frame().rows - size.height));
+    out.push_back(frame()(cv::Rect(at, size)).clone());
+  }
+  return out;
+}
+
+void features(benchmark::State& state, const std::string& model) {
+  vision::SvmStage svm;
+  svm.load((std::filesystem::path(models_dir) / model / "svm.yml.gz").string());
+  const auto windows = crops(svm.window());
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(svm.features(windows[i++ % windows.size()]));
+  state.SetLabel(std::to_string(svm.window().width) + "x" + std::to_string(svm.window().height));
+}
+
+void decision(benchmark::State& state, const std::string& model) {
+  vision::SvmStage svm;
+  svm.load((std::filesystem::path(models_dir) / model / "svm.yml.gz").string());
+  const auto windows = crops(svm.window());
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(svm.decision(windows[i++ % windows.size()]));
+  state.SetLabel(std::to_string(svm.support_vectors()) + " support vectors");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 2 && std::strcmp(argv[1], "--models") == 0) {
+    models_dir = argv[2];
+    argv[2] = argv[0];
+    argv += 2;
+    argc -= 2;
+  }
+  for (const std::string m : {"ball", "robot", "goal"}) {
+    if (!std::filesystem::exists(std::filesystem::path(models_dir) / m / "svm.yml.gz")) continue;
+    benchmark::RegisterBenchmark(("SvmFeatures/" + m).c_str(), features, m);
+    benchmark::RegisterBenchmark(("SvmDecision/" + m).c_str(), decision, m);
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
