@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
   }
   vision::DetectOptions prior;
   prior.scan.scale_factor = 1.15;
-  prior.prior_tolerance = 0.25;
+  prior.prior_tolerance = 0;  // each model's own
   prior.scan.min_size = {10, 10};
   prior.scan.min_neighbors = 1;
   vision::DetectOptions whole = prior;

@@ -3,9 +3,11 @@ class: ball
 voc_names: [ball]
 margin: 0.15
 object_size_cm: 4.33509
+size_spread: 0.0426794
 outside: 0.5
 channel: cr
 shape: sphere
+refine: blob
 teams: []
 model: cascade+svm
 dataset: build/datasets/train
@@ -24,6 +26,7 @@ settings:
     window_px: 20
     channel: cr
     shape: sphere
+    refine: blob
     window_aspect: 1
     stages: 15
     min_hit_rate: 0.9995

@@ -2,28 +2,31 @@
 class: goal
 voc_names: [goal]
 margin: 0.15
-object_size_cm: 16.1234
+object_size_cm: 16.2183
+size_spread: 0.181504
 outside: 0.5
 channel: cb
 shape: box
+refine: none
 teams: [blue, yellow]
 model: cascade+svm
-dataset: build/datasets/train
-images: 1500
-positives: 360
-training_seconds: 213.857
+dataset: build/datasets/goal-train
+images: 2000
+positives: 1556
+training_seconds: 233.404
 stages_trained: 15
-features_used: 145
+features_used: 282
 svm_negatives: 2500
-svm_threshold: -0.604019
-svm_held_out_hit_rate: 0.992063
-svm_held_out_false_alarm: 0.144
+svm_threshold: -1.35035
+svm_held_out_hit_rate: 1
+svm_held_out_false_alarm: 0.512
 settings:
   train:
     voc_names: ""
     window_px: 12
     channel: cb
     shape: box
+    refine: none
     window_aspect: 3
     stages: 15
     min_hit_rate: 0.9995
@@ -33,7 +36,8 @@ settings:
     negatives_per_stage: 0
     svm_negatives: 2500
     svm_positives: 2000
-    svm_min_hit_rate: 0.99
+    svm_min_hit_rate: 0.999
+    svm_window_px: 18
     min_box_px: 8
     margin: 0.15
     outside: 0.5
@@ -56,18 +60,18 @@ settings:
     camera_forward_cm: 2
     camera_up_cm: 1
 stages:
-  - {stage: 1, positives: 360, negatives: 720, stumps: 6, hit_rate: 1, false_alarm: 0.329167, background_acceptance: 0.029484, seconds: 0.789731}
-  - {stage: 2, positives: 360, negatives: 730, stumps: 7, hit_rate: 1, false_alarm: 0.309589, background_acceptance: 0.0114141, seconds: 0.948371}
-  - {stage: 3, positives: 360, negatives: 733, stumps: 6, hit_rate: 1, false_alarm: 0.462483, background_acceptance: 0.00443326, seconds: 0.921355}
-  - {stage: 4, positives: 360, negatives: 737, stumps: 10, hit_rate: 1, false_alarm: 0.49118, background_acceptance: 0.00368136, seconds: 1.17044}
-  - {stage: 5, positives: 360, negatives: 725, stumps: 12, hit_rate: 1, false_alarm: 0.45931, background_acceptance: 0.0038629, seconds: 1.38594}
-  - {stage: 6, positives: 360, negatives: 721, stumps: 10, hit_rate: 1, false_alarm: 0.468793, background_acceptance: 0.00194127, seconds: 1.17774}
-  - {stage: 7, positives: 360, negatives: 723, stumps: 13, hit_rate: 1, false_alarm: 0.378976, background_acceptance: 0.00118327, seconds: 1.43797}
-  - {stage: 8, positives: 360, negatives: 723, stumps: 12, hit_rate: 1, false_alarm: 0.282158, background_acceptance: 0.000619469, seconds: 1.66847}
-  - {stage: 9, positives: 360, negatives: 724, stumps: 10, hit_rate: 1, false_alarm: 0.455801, background_acceptance: 0.000429746, seconds: 1.47426}
-  - {stage: 10, positives: 360, negatives: 727, stumps: 14, hit_rate: 1, false_alarm: 0.445667, background_acceptance: 0.000296524, seconds: 2.0651}
-  - {stage: 11, positives: 360, negatives: 721, stumps: 14, hit_rate: 1, false_alarm: 0.327323, background_acceptance: 0.00018708, seconds: 2.269}
-  - {stage: 12, positives: 360, negatives: 721, stumps: 15, hit_rate: 1, false_alarm: 0.485437, background_acceptance: 0.000129812, seconds: 3.42985}
-  - {stage: 13, positives: 360, negatives: 720, stumps: 14, hit_rate: 1, false_alarm: 0.465278, background_acceptance: 8.25803e-05, seconds: 5.52886}
-  - {stage: 14, positives: 360, negatives: 726, stumps: 15, hit_rate: 1, false_alarm: 0.429752, background_acceptance: 5.98455e-05, seconds: 4.98197}
-  - {stage: 15, positives: 360, negatives: 726, stumps: 18, hit_rate: 1, false_alarm: 0.413223, background_acceptance: 3.15743e-05, seconds: 8.64333}
+  - {stage: 1, positives: 1556, negatives: 3179, stumps: 13, hit_rate: 1, false_alarm: 0.36458, background_acceptance: 0.0256282, seconds: 5.34946}
+  - {stage: 2, positives: 1556, negatives: 3128, stumps: 15, hit_rate: 1, false_alarm: 0.229859, background_acceptance: 0.012038, seconds: 5.29558}
+  - {stage: 3, positives: 1556, negatives: 3118, stumps: 18, hit_rate: 1, false_alarm: 0.417575, background_acceptance: 0.00568352, seconds: 6.22044}
+  - {stage: 4, positives: 1556, negatives: 3156, stumps: 23, hit_rate: 1, false_alarm: 0.451204, background_acceptance: 0.00264736, seconds: 9.61352}
+  - {stage: 5, positives: 1556, negatives: 3166, stumps: 20, hit_rate: 1, false_alarm: 0.368288, background_acceptance: 0.00244568, seconds: 7.01012}
+  - {stage: 6, positives: 1556, negatives: 3116, stumps: 29, hit_rate: 1, false_alarm: 0.485879, background_acceptance: 0.00162671, seconds: 8.9645}
+  - {stage: 7, positives: 1556, negatives: 3114, stumps: 21, hit_rate: 1, false_alarm: 0.466281, background_acceptance: 0.00109459, seconds: 7.66999}
+  - {stage: 8, positives: 1556, negatives: 3146, stumps: 28, hit_rate: 1, false_alarm: 0.490146, background_acceptance: 0.000568956, seconds: 8.92282}
+  - {stage: 9, positives: 1556, negatives: 3113, stumps: 34, hit_rate: 1, false_alarm: 0.463861, background_acceptance: 0.000336613, seconds: 11.698}
+  - {stage: 10, positives: 1556, negatives: 3112, stumps: 32, hit_rate: 1, false_alarm: 0.473329, background_acceptance: 0.000180686, seconds: 17.8366}
+  - {stage: 11, positives: 1556, negatives: 3112, stumps: 34, hit_rate: 1, false_alarm: 0.451157, background_acceptance: 0.000123846, seconds: 16.0868}
+  - {stage: 12, positives: 1556, negatives: 3114, stumps: 40, hit_rate: 1, false_alarm: 0.397881, background_acceptance: 6.63457e-05, seconds: 18.6938}
+  - {stage: 13, positives: 1556, negatives: 3119, stumps: 37, hit_rate: 1, false_alarm: 0.491183, background_acceptance: 3.46848e-05, seconds: 48.8409}
+  - {stage: 14, positives: 1556, negatives: 3117, stumps: 39, hit_rate: 1, false_alarm: 0.495348, background_acceptance: 1.79208e-05, seconds: 72.6446}
+  - {stage: 15, positives: 1556, negatives: 1948, stumps: 36, hit_rate: 1, false_alarm: 0.469713, background_acceptance: 1.01458e-05, seconds: 48.8951}

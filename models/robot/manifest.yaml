@@ -3,9 +3,11 @@ class: robot
 voc_names: [teammate, opponent]
 margin: 0.15
 object_size_cm: 15.412
+size_spread: 0.0541755
 outside: 0.5
 channel: grey
 shape: box
+refine: none
 teams: [blue, yellow]
 model: cascade+svm
 dataset: build/datasets/train
@@ -24,6 +26,7 @@ settings:
     window_px: 20
     channel: grey
     shape: box
+    refine: none
     window_aspect: 1
     stages: 15
     min_hit_rate: 0.9995

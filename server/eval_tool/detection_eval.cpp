@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <tuple>
 
+#include <opencv2/imgproc.hpp>
+
 namespace percept::eval {
 
 double iou(const cv::Rect& a, const cv::Rect& b) {
@@ -81,6 +83,20 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
       t.classified_top_in_view += top_in_view;
     } else {
       t.wrong_team.push_back(gt[k]->box);
+    }
+  }
+}
+
+void draw_errors(cv::Mat& image, const Tally& t, const std::vector<vision::Detection>& dets, const std::string& cls) {
+  for (const auto& d : dets) {
+    if (d.cls == cls) cv::rectangle(image, d.box, cv::Scalar(255, 255, 255), 1);
+  }
+  const std::pair<const std::vector<cv::Rect>*, cv::Scalar> errors[] = {
+      {&t.missed, {0, 0, 255}}, {&t.false_alarm_boxes, {255, 0, 255}}, {&t.wrong_team, {0, 255, 255}}};
+  for (const auto& [boxes, colour] : errors) {
+    for (const auto& b : *boxes) {
+      cv::rectangle(image, b, colour, 3);
+      cv::putText(image, cls, {b.x + 3, std::max(12, b.y + 14)}, cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1);
     }
   }
 }

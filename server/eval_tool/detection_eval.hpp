@@ -43,4 +43,9 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
 
 double iou(const cv::Rect& a, const cv::Rect& b);
 
+// Draws the last image's errors of model `cls` from `t` onto `image` (red:
+// missed, magenta: false alarm, yellow: wrong team), over a thin white box
+// for each of the model's detections.
+void draw_errors(cv::Mat& image, const Tally& t, const std::vector<vision::Detection>& detections, const std::string& cls);
+
 }  // namespace percept::eval

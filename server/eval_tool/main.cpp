@@ -99,11 +99,13 @@ int main(int argc, char** argv) {
   registry.add("scan.scale_factor", &scale_factor, "pyramid step");
   registry.add("scan.min_neighbors", &min_neighbors, "accepted windows a detection needs");
   registry.add("detect.ground_prior", &detect.ground_prior, "search each window size only where the floor allows it");
-  registry.add("detect.prior_tolerance", &detect.prior_tolerance, "box heights allowed off the ground prior (fraction)");
+  registry.add("detect.prior_tolerance", &detect.prior_tolerance,
+               "box heights allowed off the ground prior (fraction); 0: each model's own, its training objects' size spread "
+               "plus half a scale step");
   intrinsics.register_all(registry, "camera.");
   head.register_all(registry, "head.");
   cli::StandardOptions standard;
-  std::string command, dataset, models, classes, json, misses, train, kernels = "linear,rbf,sigmoid,poly3";
+  std::string command, dataset, models, classes, json, misses, draw, train, kernels = "linear,rbf,sigmoid,poly3";
   bool compare = false;
   std::uint32_t colour_images = 200;
   registry.add("colour.train_images", &colour_images, "colour: training images sampled for pixels");
@@ -117,6 +119,8 @@ int main(int argc, char** argv) {
       ("train", po::value(&train)->value_name("DIR"), "colour: the dataset to train the baseline on")
       ("kernels", po::value(&kernels)->default_value(kernels), "colour: SVM kernels to compare (linear, rbf, sigmoid, poly3)")
       ("errors", po::value(&misses)->value_name("FILE"), "detection: write each missed object, false alarm and robot of the wrong team (image, model, lux, box) as CSV")
+      ("draw", po::value(&draw)->value_name("DIR"), "detection: write each image with an error into DIR, boxes drawn "
+       "(white: found, red: missed, magenta: false alarm, yellow: wrong team; thin: what the detector reported)")
       ("json", po::value(&json)->value_name("FILE"), "also write the figures as JSON");
   po::positional_options_description pos;
   pos.add("command", 1);
@@ -159,6 +163,9 @@ int main(int argc, char** argv) {
       const std::string lux = it == facts.end() ? "unknown" : it->second.lux;
       std::optional<Eigen::Isometry3d> pose;
       if (it != facts.end() && it->second.tilt_deg) pose = head.camera_in_robot(it->second.pan_deg.value_or(0), *it->second.tilt_deg);
+      cv::Mat drawn;
+      if (!draw.empty()) drawn = bgr.clone();
+      bool any_error = false;
       for (const auto& [label, svm] : variants) {
         vision::DetectOptions o = detect;
         o.svm_stage = svm;
@@ -169,6 +176,8 @@ int main(int argc, char** argv) {
           eval::score(info, img.objects, dets, stats[m], tally[{label, info.cls, lux}]);
           eval::Tally& all = tally[{label, info.cls, "all"}];
           eval::score(info, img.objects, dets, stats[m], all);
+          any_error = any_error || (svm && (!all.missed.empty() || !all.false_alarm_boxes.empty() || !all.wrong_team.empty()));
+          if (!draw.empty() && svm) eval::draw_errors(drawn, all, dets, info.cls);
           if (miss_csv.is_open() && svm) {
             for (const auto* list : {&all.missed, &all.false_alarm_boxes, &all.wrong_team}) {
               for (const auto& b : *list) {
@@ -178,6 +187,10 @@ int main(int argc, char** argv) {
             }
           }
         }
+      }
+      if (!draw.empty() && any_error) {
+        fs::create_directories(draw);
+        cv::imwrite((fs::path(draw) / fs::path(img.image_path).filename()).replace_extension(".png").string(), drawn);
       }
       if (++n % 50 == 0 || n == static_cast<long>(images.size())) std::fprintf(stderr, "evaluated %ld/%zu images\n", n, images.size());
     }

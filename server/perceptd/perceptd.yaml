@@ -167,5 +167,5 @@ vision:
   min_neighbors: 1
   # search each window size only where an object on the floor has that size [boolean, default true]
   ground_prior: true
-  # box heights allowed off the ground prior (fraction) [number, default 0.25]
-  prior_tolerance: 0.25
+  # box heights allowed off the ground prior (fraction); 0: each model's own, its training objects' size spread plus half a scale step [number, default 0]
+  prior_tolerance: 0

@@ -18,7 +18,9 @@ void VisionConfig::register_all(settings::Registry& r) {
   r.add("vision.scale_factor", &scale_factor, "step between window sizes");
   r.add("vision.min_neighbors", &min_neighbors, "accepted windows a detection needs");
   r.add("vision.ground_prior", &ground_prior, "search each window size only where an object on the floor has that size");
-  r.add("vision.prior_tolerance", &prior_tolerance, "box heights allowed off the ground prior (fraction)");
+  r.add("vision.prior_tolerance", &prior_tolerance,
+        "box heights allowed off the ground prior (fraction); 0: each model's own, its training objects' size spread "
+        "plus half a scale step");
 }
 
 VisionStage::VisionStage(const VisionConfig& c, const camera::Intrinsics& k, const camera::HeadGeometry& head)

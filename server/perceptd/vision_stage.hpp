@@ -29,7 +29,7 @@ struct VisionConfig {
   double scale_factor = 1.15;
   std::uint32_t min_neighbors = 1;
   bool ground_prior = true;
-  double prior_tolerance = 0.25;
+  double prior_tolerance = 0;  // 0: each model's own
 
   void register_all(settings::Registry& registry);
 };

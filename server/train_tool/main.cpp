@@ -45,6 +45,7 @@ struct TrainSettings {
   double window_aspect = 1;
   std::string channel = "grey";
   std::string shape = "box";
+  std::string refine = "none";
   std::uint32_t stages = 15;
   double min_hit_rate = 0.995;
   double max_false_alarm = 0.5;
@@ -69,6 +70,9 @@ struct TrainSettings {
     r.add("train.window_px", &window_px, "cascade window height, pixels");
     r.add_choice("train.channel", &channel, {"grey", "y", "cr", "cb"}, "image channel the cascade works on (the ball: cr)");
     r.add_choice("train.shape", &shape, {"box", "sphere"}, "the object's shape for the ground prior (the ball: sphere)");
+    r.add_choice("train.refine", &refine, {"none", "blob"},
+                 "how the detector refines a box: blob, the bright region of the channel at the window's centre "
+                 "(for objects that stand out in it: the ball in Cr)");
     r.add("train.window_aspect", &window_aspect, "cascade window width / height (goals are wide)");
     r.add("train.stages", &stages, "cascade stages (the paper: 15)");
     r.add("train.min_hit_rate", &min_hit_rate, "each stage keeps at least this share of the positives");
@@ -195,6 +199,11 @@ int main(int argc, char** argv) {
     const double size_cm = ts.object_size_cm > 0 ? ts.object_size_cm : train::median_size(set.sizes_cm);
     std::fprintf(stderr, "object size for the ground prior: %.2f cm (%s)\n", size_cm,
                  ts.object_size_cm > 0 ? "set" : (set.sizes_cm.empty() ? "no head poses: no ground prior" : "estimated"));
+    // Box heights stray from the ground prior as far as the sizes do.
+    const double spread = train::size_spread(set.sizes_cm, size_cm, 0.995);
+    if (!set.sizes_cm.empty()) {
+      std::fprintf(stderr, "size spread: 99.5 %% of %zu training objects within %.3f of the size\n", set.sizes_cm.size(), spread);
+    }
 
     vision::CascadeTrainOptions o;
     o.window = g.window;
@@ -263,7 +272,7 @@ int main(int argc, char** argv) {
     std::ofstream m(fs::path(out) / "manifest.yaml");
     m << "# percept-train " << kVersion << "\nclass: " << cls << "\nvoc_names: [";
     for (std::size_t i = 0; i < g.voc_names.size(); ++i) m << (i ? ", " : "") << g.voc_names[i];
-    m << "]\nmargin: " << ts.margin << "\nobject_size_cm: " << size_cm << "\noutside: " << ts.outside << "\nchannel: " << ts.channel << "\nshape: " << ts.shape << "\nteams: [";
+    m << "]\nmargin: " << ts.margin << "\nobject_size_cm: " << size_cm << "\nsize_spread: " << spread << "\noutside: " << ts.outside << "\nchannel: " << ts.channel << "\nshape: " << ts.shape << "\nrefine: " << ts.refine << "\nteams: [";
     bool first = true;
     for (const auto& t : teams) {
       m << (first ? "" : ", ") << t;

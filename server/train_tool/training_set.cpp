@@ -21,6 +21,15 @@ double median_size(std::vector<double> h) {
   return h[h.size() / 2];
 }
 
+double size_spread(const std::vector<double>& sizes, double size_cm, double quantile) {
+  if (sizes.empty() || size_cm <= 0) return 0;
+  std::vector<double> off;
+  for (const double s : sizes) off.push_back(std::abs(s / size_cm - 1));
+  const auto k = std::min(off.size() - 1, static_cast<std::size_t>(quantile * static_cast<double>(off.size())));
+  std::nth_element(off.begin(), off.begin() + static_cast<long>(k), off.end());
+  return off[k];
+}
+
 TrainingSet gather(const std::string& dataset, const GatherOptions& o) {
   const auto images = vision::read_voc(dataset);
   const auto facts = vision::read_sim_manifest(dataset);

@@ -44,5 +44,9 @@ TrainingSet gather(const std::string& dataset, const GatherOptions& options);
 
 // Median of the estimates; 0 when there are none.
 double median_size(std::vector<double> sizes_cm);
+// How far the estimates stray from `size_cm`: the `quantile` of
+// |estimate / size_cm - 1| (0 when there are none). Box heights stray as far
+// from the ground prior, so this is the prior tolerance the model needs.
+double size_spread(const std::vector<double>& sizes_cm, double size_cm, double quantile);
 
 }  // namespace percept::train

@@ -20,6 +20,7 @@ add_executable(percept_unit_tests
   voc_test.cpp
   svm_stage_test.cpp
   ground_prior_test.cpp
+  box_refine_test.cpp
   colour_baseline_test.cpp)
 target_link_libraries(percept_unit_tests PRIVATE
   percept_sexp percept_frame_text percept_delimited percept_settings percept_testsupport

@@ -13,6 +13,7 @@
 #include <opencv2/objdetect.hpp>
 
 #include "vision/haar/cascade_xml.hpp"
+#include "vision/haar/compiled_cascade.hpp"
 
 namespace percept::vision {
 namespace {
@@ -85,6 +86,7 @@ TEST(Cascade, OurXmlLoadsInOpenCvAndMakesTheSameDecisions) {
       std::set<std::pair<int, int>> their_set;
       for (const auto& r : theirs) their_set.insert({r.x, r.y});
       const IntegralImage ii(img);
+      const CompiledCascade compiled(back, ii);  // the scan's evaluator
       std::set<std::pair<int, int>> ours;
       // OpenCV's scan at scale 1 (found by experiment): every second pixel,
       // x up to cols - width, y below rows - height, and the window after
@@ -93,6 +95,9 @@ TEST(Cascade, OurXmlLoadsInOpenCvAndMakesTheSameDecisions) {
       for (int y = 0; y < img.rows - c.window.height; y += 2) {
         for (int x = 0; x <= img.cols - c.window.width; x += 2) {
           const int passed = back.stages_passed(ii, {x, y});
+          if (const float norm = back.norm_factor(ii, {x, y}); norm != 0) {
+            ASSERT_EQ(compiled.stages_passed({x, y}, norm), passed) << "compiled cascade at " << x << "," << y;
+          }
           if (passed == static_cast<int>(back.stages.size())) ours.insert({x, y});
           if (passed == 0) x += 2;
         }

@@ -43,15 +43,19 @@ ModelInfo parse_model_info(const std::string& yaml, const std::string& path) {
     if (y["object_size_cm"]) m.object_size_cm = y["object_size_cm"].as<double>();
     if (y["shape"]) m.shape = parse_shape(y["shape"].as<std::string>());
     if (y["outside"]) m.outside = y["outside"].as<double>();
+    if (y["size_spread"]) m.size_spread = y["size_spread"].as<double>();
     m.voc_names = y["voc_names"] ? y["voc_names"].as<std::vector<std::string>>() : std::vector<std::string>{m.cls};
     if (y["channel"]) m.channel = parse_channel(y["channel"].as<std::string>());
+    if (y["refine"]) m.refine = parse_refine(y["refine"].as<std::string>());
     if (y["teams"]) m.teams = y["teams"].as<std::vector<std::string>>();
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": not a model manifest (" + e.what() + ")");
   }
   const auto within = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
-  if (!within(m.margin, 0, 2) || !within(m.object_size_cm, 0, 1000) || !within(m.outside, 0, 0.9) || m.cls.empty()) {
-    throw std::runtime_error(path + ": margin (0..2), object_size_cm (0..1000) or outside (0..0.9) out of range, or no class");
+  if (!within(m.margin, 0, 2) || !within(m.object_size_cm, 0, 1000) || !within(m.outside, 0, 0.9) ||
+      !within(m.size_spread, 0, 1) || m.cls.empty()) {
+    throw std::runtime_error(path + ": margin (0..2), object_size_cm (0..1000), outside (0..0.9) or size_spread "
+                             "(0..1) out of range, or no class");
   }
   return m;
 }
@@ -132,7 +136,10 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     std::shared_ptr<const GroundPrior> prior;
     if (o.ground_prior && pose && m.info.object_size_cm > 0) {
       prior = prior_for(static_cast<std::size_t>(&m - models_.data()), camera, *pose);
-      const double margin = m.info.margin, tol = o.prior_tolerance, outside = m.info.outside;
+      const double margin = m.info.margin, outside = m.info.outside;
+      const double tol = o.prior_tolerance > 0   ? o.prior_tolerance
+                         : m.info.size_spread > 0 ? m.info.size_spread + std::sqrt(std::max(1.0, o.scan.scale_factor)) - 1
+                                                  : 0.25;
       so.rows = [&prior, margin, tol, outside](double window_px) {
         return prior->window_rows(window_px, window_px / (1 + margin), tol, static_cast<int>(std::lround(outside * window_px)));
       };
@@ -168,6 +175,9 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       d.cls = m.info.cls;
       d.box = object_box(kept[i], m.info.margin) & image;
       if (d.box.empty()) continue;
+      if (m.info.refine == Refine::kBlob) {
+        if (const auto r = refine_blob(it->second, kept[i], d.box)) d.box = *r;
+      }
       d.centroid = {d.box.x + d.box.width / 2.0, d.box.y + d.box.height / 2.0};
       d.confidence = o.svm_stage ? SvmStage::confidence(scores[i]) : 0.5;
       if (m.team) d.team = m.team->classify(crop_with_border(bgr, kept[i]));

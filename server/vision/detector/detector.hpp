@@ -25,6 +25,7 @@
 #include <opencv2/core.hpp>
 
 #include "camera/camera_model.hpp"
+#include "vision/detector/box_refine.hpp"
 #include "vision/detector/channel.hpp"
 #include "vision/detector/ground_prior.hpp"
 #include "vision/detector/team_classifier.hpp"
@@ -41,8 +42,13 @@ struct ModelInfo {
   double margin = 0.15;         // the window is this much larger than the object's box
   Shape shape = Shape::kBox;    // for the ground prior (GroundPrior)
   double object_size_cm = 0;    // its size; 0: no ground prior
+  // How far its training objects' sizes stray from object_size_cm (99.5 %
+  // of them, a fraction); the ground prior allows box heights this far off
+  // plus half a scale step. 0: not measured (the prior allows 0.25).
+  double size_spread = 0;
   double outside = 0;           // share of a window that may pass the image edge
   Channel channel = Channel::kGrey;  // what the cascade looks at
+  Refine refine = Refine::kNone;     // how the box is refined (box_refine.hpp)
 };
 
 struct ClassModel {
@@ -71,7 +77,9 @@ struct ModelStats {
 struct DetectOptions {
   ScanOptions scan;           // its rows and outside are set per model
   bool ground_prior = true;   // needs the camera pose
-  double prior_tolerance = 0.25;
+  // Box heights allowed off the ground prior (a fraction); 0: each model's
+  // own, its size spread plus half a scale step (sqrt(scale_factor) - 1).
+  double prior_tolerance = 0;
   bool svm_stage = true;      // false: the cascade alone (to compare)
 };
 

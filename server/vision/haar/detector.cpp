@@ -6,6 +6,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include "vision/haar/compiled_cascade.hpp"
+
 namespace percept::vision {
 namespace {
 
@@ -14,14 +16,45 @@ namespace {
 // [y0, y1].
 void scan_band(const Cascade& c, const cv::Mat& band, double s, cv::Point origin, int y0, int y1, cv::Size original,
                bool pad_allowed, std::vector<cv::Rect>& hits, ScanStats* stats) {
-  const IntegralImage ii(band);
+  // One pair of tables per thread, kept from band to band and frame to
+  // frame: allocating them afresh for every band cost a tenth of the scan
+  // in page faults.
+  thread_local IntegralImage ii;
+  ii.assign(band);
+  const CompiledCascade compiled(c, ii);
   const int step = s > 2.0 ? 1 : 2;
   const cv::Size win(static_cast<int>(std::lround(c.window.width * s)), static_cast<int>(std::lround(c.window.height * s)));
   y0 = std::max(y0, 0);
   y1 = std::min(y1, band.rows - c.window.height);
+  // Most windows are flat: a pass along each row of windows finds them
+  // first, in single precision and in a loop the compiler vectorises. A
+  // window it calls flat (contrast below 98 % of OpenCV's threshold, an
+  // error of under 1 % of it) is flat in the exact test too; the others
+  // take the exact test in stages_passed, so the decisions are OpenCV's.
+  const int inner_w = c.window.width - 2, inner_h = c.window.height - 2, columns = band.cols - c.window.width + 1;
+  const float area = static_cast<float>(inner_w * inner_h), flat_below = 98.0f * area * area;
+  thread_local std::vector<float> contrast;
+  if (columns <= 0) return;
+  contrast.resize(static_cast<std::size_t>(columns));
   for (int y = y0; y <= y1; y += step) {
-    for (int x = 0; x + c.window.width <= band.cols; x += step) {
-      const int passed = c.stages_passed(ii, {x, y});
+    {
+      const std::int32_t* st = ii.sum_row(y + 1) + 1;
+      const std::int32_t* sb = ii.sum_row(y + 1 + inner_h) + 1;
+      const std::uint32_t* qt = ii.squared_sum_row(y + 1) + 1;
+      const std::uint32_t* qb = ii.squared_sum_row(y + 1 + inner_h) + 1;
+      float* out = contrast.data();
+      for (int x = 0; x < columns; ++x) {
+        const auto sum = static_cast<float>(sb[x + inner_w] - sb[x] - st[x + inner_w] + st[x]);
+        const auto sq = static_cast<float>(static_cast<std::int32_t>(qb[x + inner_w] - qb[x] - qt[x + inner_w] + qt[x]));
+        out[x] = area * sq - sum * sum;
+      }
+    }
+    for (int x = 0; x < columns; x += step) {
+      int passed = -1;
+      if (contrast[static_cast<std::size_t>(x)] >= flat_below) {
+        const float norm = c.norm_factor(ii, {x, y});
+        if (norm != 0) passed = compiled.stages_passed({x, y}, norm);
+      }
       if (stats) {
         ++stats->windows;
         if (passed < 0) {

@@ -8,19 +8,22 @@
 
 namespace percept::vision {
 
-IntegralImage::IntegralImage(const cv::Mat& gray8) {
+void IntegralImage::assign(const cv::Mat& gray8) {
   if (gray8.type() != CV_8UC1) throw std::invalid_argument("IntegralImage needs a single-channel 8-bit image");
   if (static_cast<double>(gray8.rows) * gray8.cols * 255 >= 2147483647.0) throw std::invalid_argument("IntegralImage: image too large");
-  sum_.create(gray8.rows + 1, gray8.cols + 1, CV_32S);
-  sqsum_.create(gray8.rows + 1, gray8.cols + 1, CV_32S);
-  std::fill_n(sum_.ptr<std::int32_t>(0), sum_.cols, 0);
-  std::fill_n(sqsum_.ptr<std::uint32_t>(0), sqsum_.cols, 0u);
+  stride_ = gray8.cols + 1;
+  rows_ = gray8.rows;
+  const auto cells = static_cast<std::size_t>(rows_ + 1) * static_cast<std::size_t>(stride_);
+  sum_.resize(cells);
+  sqsum_.resize(cells);
+  std::fill_n(sum_.begin(), stride_, 0);
+  std::fill_n(sqsum_.begin(), stride_, 0u);
   for (int y = 0; y < gray8.rows; ++y) {
     const auto* px = gray8.ptr<std::uint8_t>(y);
-    const auto* s_up = sum_.ptr<std::int32_t>(y);
-    const auto* q_up = sqsum_.ptr<std::uint32_t>(y);
-    auto* s = sum_.ptr<std::int32_t>(y + 1);
-    auto* q = sqsum_.ptr<std::uint32_t>(y + 1);
+    const std::int32_t* s_up = sum_.data() + static_cast<std::ptrdiff_t>(y) * stride_;
+    const std::uint32_t* q_up = sqsum_.data() + static_cast<std::ptrdiff_t>(y) * stride_;
+    std::int32_t* s = sum_.data() + static_cast<std::ptrdiff_t>(y + 1) * stride_;
+    std::uint32_t* q = sqsum_.data() + static_cast<std::ptrdiff_t>(y + 1) * stride_;
     s[0] = 0;
     q[0] = 0;
     std::int32_t row_s = 0;

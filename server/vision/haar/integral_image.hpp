@@ -2,7 +2,9 @@
 // IntegralImage: sums and squared sums of a single-channel 8-bit image over
 // any upright rectangle in constant time (one pass building both tables).
 
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -11,30 +13,37 @@ namespace percept::vision {
 class IntegralImage {
  public:
   IntegralImage() = default;
-  explicit IntegralImage(const cv::Mat& gray8);
+  explicit IntegralImage(const cv::Mat& gray8) { assign(gray8); }
+  // Recomputes both tables for another image, reusing their memory (a scan
+  // builds one per band of every scale).
+  void assign(const cv::Mat& gray8);
 
   // Sum of the pixels in r (r must lie inside the image).
   std::int64_t sum(const cv::Rect& r) const {
-    const auto* top = sum_.ptr<std::int32_t>(r.y);
-    const auto* bottom = sum_.ptr<std::int32_t>(r.y + r.height);
+    const std::int32_t* top = sum_.data() + static_cast<std::ptrdiff_t>(r.y) * stride_;
+    const std::int32_t* bottom = top + static_cast<std::ptrdiff_t>(r.height) * stride_;
     return static_cast<std::int64_t>(bottom[r.x + r.width]) - bottom[r.x] - top[r.x + r.width] + top[r.x];
   }
   // Exact while the rectangle's true sum of squares fits in 32 bits (any
   // rectangle of up to 66 000 pixels): the table wraps modulo 2^32 and the
   // differences come back right, as in OpenCV's own cascade evaluator.
   double squared_sum(const cv::Rect& r) const {
-    const auto* top = sqsum_.ptr<std::uint32_t>(r.y);
-    const auto* bottom = sqsum_.ptr<std::uint32_t>(r.y + r.height);
+    const std::uint32_t* top = sqsum_.data() + static_cast<std::ptrdiff_t>(r.y) * stride_;
+    const std::uint32_t* bottom = top + static_cast<std::ptrdiff_t>(r.height) * stride_;
     return static_cast<double>(static_cast<std::uint32_t>(bottom[r.x + r.width] - bottom[r.x] - top[r.x + r.width] + top[r.x]));
   }
+  // Row y of the tables (0..rows), for passes along a row.
+  const std::int32_t* sum_row(int y) const { return sum_.data() + static_cast<std::ptrdiff_t>(y) * stride_; }
+  const std::uint32_t* squared_sum_row(int y) const { return sqsum_.data() + static_cast<std::ptrdiff_t>(y) * stride_; }
   // Standard deviation of the pixels in r (0 for a flat patch).
   double stddev(const cv::Rect& r) const;
 
-  cv::Size size() const { return {sum_.cols - 1, sum_.rows - 1}; }
+  cv::Size size() const { return {stride_ - 1, rows_}; }
 
  private:
-  cv::Mat sum_;    // CV_32S, (rows+1) x (cols+1)
-  cv::Mat sqsum_;  // CV_32S holding uint32 sums of squares, modulo 2^32
+  int stride_ = 1, rows_ = 0;  // the tables are (rows + 1) x stride, stride = cols + 1
+  std::vector<std::int32_t> sum_;
+  std::vector<std::uint32_t> sqsum_;  // sums of squares, modulo 2^32
 };
 
 }  // namespace percept::vision

@@ -1,0 +1,53 @@
+#include "vision/detector/box_refine.hpp"
+
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+namespace percept::vision {
+namespace {
+
+// Grey levels between the object's and the background's mean (the ball in
+// Cr is 60..90 above the carpet; a white line 20).
+constexpr double kMinContrast = 30;
+
+}  // namespace
+
+Refine parse_refine(const std::string& name) {
+  if (name == "none") return Refine::kNone;
+  if (name == "blob") return Refine::kBlob;
+  throw std::invalid_argument("unknown box refinement '" + name + "' (none | blob)");
+}
+
+std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box) {
+  const cv::Rect roi = window & cv::Rect({0, 0}, channel.size());
+  if (roi.width < 4 || roi.height < 4) return std::nullopt;
+  cv::Mat mask, labels, stats, centroids;
+  cv::threshold(channel(roi), mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  // Otsu splits anything, noise too: the two parts must differ clearly.
+  if (cv::mean(channel(roi), mask)[0] - cv::mean(channel(roi), ~mask)[0] < kMinContrast) return std::nullopt;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  const cv::Point centre(window.x + window.width / 2 - roi.x, window.y + window.height / 2 - roi.y);
+  int best = 0;
+  if (cv::Rect({0, 0}, roi.size()).contains(centre)) best = labels.at<int>(centre);
+  const cv::Rect box_in_roi = (box - roi.tl()) & cv::Rect({0, 0}, roi.size());
+  if (best == 0) {  // the centre is background: the largest bright region over the box
+    int area = 0;
+    for (int i = 1; i < n; ++i) {
+      const cv::Rect r(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),
+                       stats.at<int>(i, cv::CC_STAT_HEIGHT));
+      if ((r & box_in_roi).area() > 0 && stats.at<int>(i, cv::CC_STAT_AREA) > area) {
+        area = stats.at<int>(i, cv::CC_STAT_AREA);
+        best = i;
+      }
+    }
+  }
+  if (best == 0) return std::nullopt;
+  const cv::Rect r(roi.x + stats.at<int>(best, cv::CC_STAT_LEFT), roi.y + stats.at<int>(best, cv::CC_STAT_TOP),
+                   stats.at<int>(best, cv::CC_STAT_WIDTH), stats.at<int>(best, cv::CC_STAT_HEIGHT));
+  const double inter = (r & box).area();
+  if (inter < 0.3 * (r.area() + box.area() - inter)) return std::nullopt;
+  return r;
+}
+
+}  // namespace percept::vision

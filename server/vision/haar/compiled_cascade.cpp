@@ -1,0 +1,50 @@
+#include "vision/haar/compiled_cascade.hpp"
+
+namespace percept::vision {
+
+CompiledCascade::CompiledCascade(const Cascade& c, const IntegralImage& ii) : ii_(ii) {
+  const int stride = ii.size().width + 1;
+  for (const Stage& st : c.stages) {
+    for (const vision::Stump& s : st.stumps) {
+      const HaarFeature& f = c.features[static_cast<std::size_t>(s.feature)];
+      Stump out{};
+      out.count = f.count;
+      out.threshold = s.threshold;
+      out.left = s.left;
+      out.right = s.right;
+      for (int i = 0; i < f.count; ++i) {
+        const cv::Rect& r = f.rects[static_cast<std::size_t>(i)].rect;
+        const std::int32_t top = r.y * stride, bottom = (r.y + r.height) * stride;
+        out.rects[static_cast<std::size_t>(i)] = {{top + r.x, top + r.x + r.width, bottom + r.x, bottom + r.x + r.width},
+                                                  f.rects[static_cast<std::size_t>(i)].weight};
+      }
+      stumps_.push_back(out);
+    }
+    stage_end_threshold_.emplace_back(stumps_.size(), st.threshold);
+  }
+}
+
+int CompiledCascade::stages_passed(cv::Point o, float norm) const {
+  const std::int32_t* base = ii_.sum_row(o.y) + o.x;
+  std::size_t k = 0;
+  int passed = 0;
+  for (const auto& [end, threshold] : stage_end_threshold_) {
+    double sum = 0;
+    for (; k < end; ++k) {
+      const Stump& s = stumps_[k];
+      float v = 0;
+      for (int i = 0; i < s.count; ++i) {
+        const Rect& r = s.rects[static_cast<std::size_t>(i)];
+        // (bottom-right - bottom-left) - (top-right - top-left): no step leaves int32.
+        const std::int32_t area_sum = (base[r.corner[3]] - base[r.corner[2]]) - (base[r.corner[1]] - base[r.corner[0]]);
+        v += r.weight * static_cast<float>(area_sum);
+      }
+      sum += v * norm < s.threshold ? s.left : s.right;
+    }
+    if (sum < threshold) return passed;
+    ++passed;
+  }
+  return passed;
+}
+
+}  // namespace percept::vision
