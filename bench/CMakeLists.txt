@@ -22,4 +22,4 @@ add_executable(detector_bench detector_bench.cpp)
 target_link_libraries(detector_bench PRIVATE percept_detector percept_render percept_warnings)
 
 add_executable(svm_stage_bench svm_stage_bench.cpp)
-target_link_libraries(svm_stage_bench PRIVATE percept_haar percept_render benchmark::benchmark percept_warnings)
+target_link_libraries(svm_stage_bench PRIVATE percept_detector percept_render benchmark::benchmark percept_warnings)

@@ -1,6 +1,6 @@
 // The detector's last stage, piece by piece: the window features (resize,
-// HOG, colour histogram) and the RBF SVM's decision, per shipped model, on
-// crops of a simulated 640x480 frame. Google Benchmark; run from the
+// HOG, colour histogram), the RBF SVM's decision and the team classifier,
+// per shipped model, on crops of a simulated 640x480 frame. Google Benchmark; run from the
 // repository root (or pass --models DIR first).
 //   svm_stage_bench [--models DIR (models)] [benchmark flags]
 
@@ -11,6 +11,7 @@
 #include <string>
 
 #include "render/renderer.hpp"
+#include "vision/detector/team_classifier.hpp"
 #include "vision/haar/svm_stage.hpp"
 #include "world/world_generator.hpp"
 
@@ -58,6 +59,14 @@ void decision(benchmark::State& state, const std::string& model) {
   state.SetLabel(std::to_string(svm.support_vectors()) + " support vectors");
 }
 
+void team(benchmark::State& state, const std::string& model) {
+  vision::TeamClassifier t;
+  t.load((std::filesystem::path(models_dir) / model / "team.yml.gz").string());
+  const auto windows = crops({40, 40});
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(t.classify(windows[i++ % windows.size()]));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -71,6 +80,9 @@ int main(int argc, char** argv) {
     if (!std::filesystem::exists(std::filesystem::path(models_dir) / m / "svm.yml.gz")) continue;
     benchmark::RegisterBenchmark(("SvmFeatures/" + m).c_str(), features, m);
     benchmark::RegisterBenchmark(("SvmDecision/" + m).c_str(), decision, m);
+    if (std::filesystem::exists(std::filesystem::path(models_dir) / m / "team.yml.gz")) {
+      benchmark::RegisterBenchmark(("TeamClassify/" + m).c_str(), team, m);
+    }
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

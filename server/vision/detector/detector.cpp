@@ -160,7 +160,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     std::vector<double> scores;
     for (std::size_t g = 0; g < groups.size(); ++g) {
       // The cascade alone ranks its groups by how many windows agree.
-      const double d = o.svm_stage ? m.svm.decision(crop_with_border(bgr, groups[g])) : counts[g];
+      const double d = o.svm_stage ? m.svm.decision(window_pixels(bgr, groups[g])) : counts[g];
       if (d > 0) {
         kept.push_back(groups[g]);
         scores.push_back(d);
@@ -180,7 +180,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       }
       d.centroid = {d.box.x + d.box.width / 2.0, d.box.y + d.box.height / 2.0};
       d.confidence = o.svm_stage ? SvmStage::confidence(scores[i]) : 0.5;
-      if (m.team) d.team = m.team->classify(crop_with_border(bgr, kept[i]));
+      if (m.team) d.team = m.team->classify(window_pixels(bgr, kept[i]));
       out.push_back(d);
     }
     if (stats) stats->push_back(std::move(ms));

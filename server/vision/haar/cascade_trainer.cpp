@@ -39,8 +39,12 @@ cv::Rect object_box(const cv::Rect& w, double margin) {
 }
 
 cv::Mat crop_with_border(const cv::Mat& image, const cv::Rect& r) {
+  return (r & cv::Rect({0, 0}, image.size())) == r ? image(r).clone() : window_pixels(image, r);
+}
+
+cv::Mat window_pixels(const cv::Mat& image, const cv::Rect& r) {
   const cv::Rect inside = r & cv::Rect({0, 0}, image.size());
-  if (inside == r) return image(r).clone();
+  if (inside == r) return image(r);
   cv::Mat out;
   cv::copyMakeBorder(image(inside), out, inside.y - r.y, r.br().y - inside.br().y, inside.x - r.x, r.br().x - inside.br().x,
                      cv::BORDER_REPLICATE);

@@ -65,6 +65,9 @@ cv::Rect object_box(const cv::Rect& window, double margin);
 // The pixels of `r` in `image`, the image's border repeated where r passes
 // it (as the scan pads windows that pass the edge).
 cv::Mat crop_with_border(const cv::Mat& image, const cv::Rect& r);
+// The same pixels without the copy when r lies inside the image: a view
+// into it, for looking at a window once.
+cv::Mat window_pixels(const cv::Mat& image, const cv::Rect& r);
 
 // True if no more than a fifth of `window` lies on any of `objects` (a
 // negative must not be mostly an object of the class).
