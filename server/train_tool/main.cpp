@@ -46,6 +46,7 @@ struct TrainSettings {
   std::string channel = "grey";
   std::string shape = "box";
   std::string refine = "none";
+  std::string team_colour = "marker";
   std::uint32_t stages = 15;
   double min_hit_rate = 0.995;
   double max_false_alarm = 0.5;
@@ -70,6 +71,9 @@ struct TrainSettings {
     r.add("train.window_px", &window_px, "cascade window height, pixels");
     r.add_choice("train.channel", &channel, {"grey", "y", "cr", "cb"}, "image channel the cascade works on (the ball: cr)");
     r.add_choice("train.shape", &shape, {"box", "sphere"}, "the object's shape for the ground prior (the ball: sphere)");
+    r.add_choice("train.team_colour", &team_colour, {"marker", "object"},
+                 "where the team colour is: marker, on top of a dark body (robots), or object, the object's own "
+                 "(goals)");
     r.add_choice("train.refine", &refine, {"none", "blob"},
                  "how the detector refines a box: blob, the bright region of the channel at the window's centre "
                  "(for objects that stand out in it: the ball in Cr)");
@@ -153,6 +157,22 @@ CascadeWindows cascade_windows(const vision::Cascade& c, const train::TrainingSe
   return out;
 }
 
+// The team classifier, on the object crops that have a team.
+void train_team(const train::TrainingSet& set, const TrainSettings& s, const std::string& out) {
+  std::vector<cv::Mat> windows;
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < set.teams.size(); ++i) {
+    if (set.teams[i].empty()) continue;
+    windows.push_back(set.colour_positives[i]);
+    names.push_back(set.teams[i]);
+  }
+  vision::TeamClassifier team(s.team_colour == "object" ? vision::TeamFeatures::kObject : vision::TeamFeatures::kMarker,
+                              s.margin);
+  team.train(windows, names);
+  team.save((fs::path(out) / "team.yml.gz").string());
+  std::fprintf(stderr, "team: %zu objects of %zu teams\n", windows.size(), team.teams().size());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -163,7 +183,8 @@ int main(int argc, char** argv) {
   std::string command, dataset, cls, out;
   po::options_description desc("Options");
   cli::add_standard_options(desc, standard);
-  desc.add_options()("command", po::value(&command), "detector | cascade | svm (the last stage again, on the cascade in --out)")
+  desc.add_options()("command", po::value(&command), "detector | cascade | svm (the last stage again, on the cascade in --out) | team (the team "
+                      "classifier again, into --out)")
       ("dataset", po::value(&dataset)->value_name("DIR"), "PASCAL VOC dataset")
       ("class", po::value(&cls)->value_name("NAME"), "what the model finds (ball, robot, goal); also the VOC class unless train.voc_names")
       ("out,o", po::value(&out)->value_name("DIR"), "model folder to write");
@@ -172,13 +193,13 @@ int main(int argc, char** argv) {
   po::variables_map vm;
   if (auto code = cli::parse(argc, argv, "percept-train",
                              "Trains detector models from a PASCAL VOC dataset.\n"
-                             "Usage: percept-train detector|cascade|svm --dataset DIR --class NAME --out DIR",
+                             "Usage: percept-train detector|cascade|svm|team --dataset DIR --class NAME --out DIR",
                              desc, standard, registry, vm, &pos)) {
     return *code;
   }
   try {
-    if (command != "cascade" && command != "detector" && command != "svm") {
-      throw std::invalid_argument("unknown command '" + command + "' (detector | cascade | svm)");
+    if (command != "cascade" && command != "detector" && command != "svm" && command != "team") {
+      throw std::invalid_argument("unknown command '" + command + "' (detector | cascade | svm | team)");
     }
     if (dataset.empty() || cls.empty() || out.empty()) throw std::invalid_argument("--dataset, --class and --out are required");
     if (ts.outside < 0 || ts.outside > 0.9) throw std::invalid_argument("train.outside must be within 0..0.9");
@@ -196,6 +217,16 @@ int main(int argc, char** argv) {
     g.head = ts.head;
     const train::TrainingSet set = train::gather(dataset, g);
     if (set.positives.empty()) throw std::runtime_error(dataset + ": no usable '" + cls + "' objects");
+    if (command == "team") {
+      std::set<std::string> named(set.teams.begin(), set.teams.end());
+      named.erase("");
+      if (named.size() < 2) {
+        throw std::runtime_error(dataset + ": the '" + cls + "' objects have fewer than two teams");
+      }
+      fs::create_directories(out);
+      train_team(set, ts, out);
+      return 0;
+    }
     const double size_cm = ts.object_size_cm > 0 ? ts.object_size_cm : train::median_size(set.sizes_cm);
     std::fprintf(stderr, "object size for the ground prior: %.2f cm (%s)\n", size_cm,
                  ts.object_size_cm > 0 ? "set" : (set.sizes_cm.empty() ? "no head poses: no ground prior" : "estimated"));
@@ -254,19 +285,7 @@ int main(int argc, char** argv) {
                    sr.held_out_false_alarm, sr.threshold);
       svm.save((fs::path(out) / "svm.yml.gz").string());
       svm_negatives = negatives.size();
-      if (teams.size() >= 2) {
-        std::vector<cv::Mat> windows;
-        std::vector<std::string> names;
-        for (std::size_t i = 0; i < set.teams.size(); ++i) {
-          if (set.teams[i].empty()) continue;
-          windows.push_back(set.colour_positives[i]);
-          names.push_back(set.teams[i]);
-        }
-        vision::TeamClassifier team;
-        team.train(windows, names);
-        team.save((fs::path(out) / "team.yml.gz").string());
-        std::fprintf(stderr, "team: %zu robots of %zu teams\n", windows.size(), teams.size());
-      }
+      if (teams.size() >= 2) train_team(set, ts, out);
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::ofstream m(fs::path(out) / "manifest.yaml");

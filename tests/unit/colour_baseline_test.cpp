@@ -115,5 +115,46 @@ TEST(TeamClassifier, TellsTheMarkerColoursApartAndRoundTrips) {
   EXPECT_THROW(t.train({windows[0]}, {"yellow"}), std::invalid_argument);
 }
 
+// A robot seen edge-on in front of a yellow goal: a dark body narrower than
+// the window, its marker a line two pixels high on top, the goal beside it.
+cv::Mat edge_on_robot(cv::RNG& rng, const cv::Scalar& marker) {
+  cv::Mat w(60, 60, CV_8UC3, cv::Scalar(60, 150, 60));  // carpet
+  const cv::Scalar goal(40, 200, 215);
+  cv::rectangle(w, cv::Rect(8, 2, 12, 26), goal, cv::FILLED);
+  cv::rectangle(w, cv::Rect(40, 2, 12, 26), goal, cv::FILLED);
+  cv::rectangle(w, cv::Rect(18, 8, 24, 48), cv::Scalar(20, 20, 24), cv::FILLED);  // body
+  cv::rectangle(w, cv::Rect(21, 8, 18, 2), marker, cv::FILLED);
+  cv::Mat noise(w.size(), CV_8UC3);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 16);
+  return w + noise;
+}
+
+TEST(TeamClassifier, AMarkerSeenEdgeOnBeatsAGoalBesideTheRobot) {
+  cv::RNG rng(11);
+  std::vector<cv::Mat> windows;
+  std::vector<std::string> teams;
+  for (int i = 0; i < 40; ++i) {
+    windows.push_back(edge_on_robot(rng, cv::Scalar(30, 210, 230)));
+    teams.push_back("yellow");
+    windows.push_back(edge_on_robot(rng, cv::Scalar(210, 100, 30)));
+    teams.push_back("blue");
+  }
+  TeamClassifier t(TeamFeatures::kMarker);
+  t.train(windows, teams);
+  int right = 0;
+  for (int i = 0; i < 20; ++i) {
+    right += t.classify(edge_on_robot(rng, cv::Scalar(30, 210, 230))) == "yellow";
+    right += t.classify(edge_on_robot(rng, cv::Scalar(210, 100, 30))) == "blue";
+  }
+  EXPECT_GE(right, 38);
+  // The kind is kept in the file; a file without one is an object classifier.
+  const auto p = std::filesystem::temp_directory_path() / ("percept-team-kind-" + std::to_string(::getpid()) + ".yml");
+  t.save(p.string());
+  TeamClassifier back(TeamFeatures::kObject);
+  back.load(p.string());
+  EXPECT_EQ(back.kind(), TeamFeatures::kMarker);
+  std::filesystem::remove(p);
+}
+
 }  // namespace
 }  // namespace percept::vision

@@ -5,28 +5,62 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/haar/cascade_trainer.hpp"
 #include "vision/haar/model_file.hpp"
 
 namespace percept::vision {
 
-cv::Mat TeamClassifier::features(const cv::Mat& bgr) {
-  // The marker is on top of the robot, in the middle: the upper part of the
-  // window's middle (not its sides, where a goal or another robot may
-  // stand), and there its most colourful pixels (the body is dark, the
-  // carpet a paler green): a Cr/Cb histogram of the most saturated fifth of
-  // them, and their mean Cr and Cb.
-  const cv::Rect top(bgr.cols / 5, bgr.rows / 20, std::max(1, bgr.cols * 3 / 5), std::max(1, bgr.rows * 2 / 5));
-  cv::Mat w, ycc;
-  cv::resize(bgr(top & cv::Rect({0, 0}, bgr.size())), w, {24, 16}, 0, 0, cv::INTER_AREA);
-  cv::cvtColor(w, ycc, cv::COLOR_BGR2YCrCb);
-  std::vector<std::pair<int, cv::Vec3b>> px;
-  for (int r = 0; r < ycc.rows; ++r) {
-    for (int c = 0; c < ycc.cols; ++c) {
-      const auto& p = ycc.at<cv::Vec3b>(r, c);
-      px.emplace_back((p[1] - 128) * (p[1] - 128) + (p[2] - 128) * (p[2] - 128), p);
+namespace {
+
+// The pixels where the colour is, in YCrCb.
+std::vector<cv::Vec3b> colour_region(const cv::Mat& bgr, TeamFeatures kind, double margin) {
+  std::vector<cv::Vec3b> out;
+  if (kind == TeamFeatures::kObject) {
+    // The upper part of the window's middle (not its sides, where another
+    // object may stand).
+    const cv::Rect top(bgr.cols / 5, bgr.rows / 20, std::max(1, bgr.cols * 3 / 5), std::max(1, bgr.rows * 2 / 5));
+    cv::Mat w, ycc;
+    cv::resize(bgr(top & cv::Rect({0, 0}, bgr.size())), w, {24, 16}, 0, 0, cv::INTER_AREA);
+    cv::cvtColor(w, ycc, cv::COLOR_BGR2YCrCb);
+    for (int r = 0; r < ycc.rows; ++r) {
+      for (int c = 0; c < ycc.cols; ++c) out.push_back(ycc.at<cv::Vec3b>(r, c));
     }
+    return out;
   }
-  const std::size_t n = px.size() / 5;
+  // kMarker: the object's box in the window (the window less its margin);
+  // the dark body is the darker part of the window by Otsu's threshold on
+  // Y, and its columns are those it fills half of the box's lower half in
+  // (a robot behind stands higher, its body not there). The marker is from
+  // just above the box top to 45 % of the way down.
+  // At the window's own resolution up to 96 px: a marker seen edge-on is a
+  // line a pixel or two high, which shrinking would blend into the body.
+  const int kSide = std::clamp(bgr.rows, 40, 96);
+  cv::Mat w, ycc, y, dark;
+  cv::resize(bgr, w, {kSide, kSide}, 0, 0, kSide < bgr.rows ? cv::INTER_AREA : cv::INTER_LINEAR);
+  cv::cvtColor(w, ycc, cv::COLOR_BGR2YCrCb);
+  cv::extractChannel(ycc, y, 0);
+  cv::threshold(y, dark, 0, 1, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
+  const cv::Rect box = object_box({0, 0, kSide, kSide}, margin);
+  const int lower = box.y + box.height / 2, bottom = std::min(kSide, box.y + box.height);
+  for (int c = std::max(0, box.x); c < std::min(kSide, box.x + box.width); ++c) {
+    int count = 0;
+    for (int r = lower; r < bottom; ++r) count += dark.at<std::uint8_t>(r, c);
+    if (count * 2 < bottom - lower) continue;
+    for (int r = std::max(0, box.y - 2); r < std::min(kSide, box.y + box.height * 9 / 20); ++r) out.push_back(ycc.at<cv::Vec3b>(r, c));
+  }
+  if (out.empty()) return colour_region(bgr, TeamFeatures::kObject, margin);  // no body seen: as for objects
+  return out;
+}
+
+}  // namespace
+
+cv::Mat TeamClassifier::features(const cv::Mat& bgr) const {
+  // The most colourful fifth of the region's pixels (the body is dark, the
+  // carpet a paler green): their Cr/Cb histogram, and their mean Cr and Cb.
+  const std::vector<cv::Vec3b> region = colour_region(bgr, kind_, margin_);
+  std::vector<std::pair<int, cv::Vec3b>> px;
+  for (const auto& p : region) px.emplace_back((p[1] - 128) * (p[1] - 128) + (p[2] - 128) * (p[2] - 128), p);
+  const std::size_t n = std::max<std::size_t>(1, px.size() / 5);
   std::partial_sort(px.begin(), px.begin() + static_cast<long>(n), px.end(),
                     [](const auto& a, const auto& b) { return a.first > b.first; });
   cv::Mat out = cv::Mat::zeros(1, kFeatures, CV_32F);
@@ -68,22 +102,32 @@ void TeamClassifier::save(const std::string& path) const {
   cv::FileStorage fs(path, cv::FileStorage::WRITE);
   if (!fs.isOpened()) throw std::runtime_error(path + ": cannot write the team classifier");
   svm_->write(fs);
-  fs << "percept_teams" << names_;
+  fs << "percept_teams" << names_ << "percept_team_features" << static_cast<int>(kind_) << "percept_margin" << margin_;
 }
 
 void TeamClassifier::load(const std::string& path) {
   const cv::FileStorage fs = open_model_file(path, "team classifier");
   auto svm = cv::ml::SVM::create();
   std::vector<std::string> names;
+  int kind = 0;
+  double margin = 0.15;
   try {
     svm->read(fs.root());
     fs["percept_teams"] >> names;
+    kind = fs["percept_team_features"].empty() ? 1 : static_cast<int>(fs["percept_team_features"]);
+    if (!fs["percept_margin"].empty()) margin = static_cast<double>(fs["percept_margin"]);
   } catch (const cv::Exception& e) {
     throw std::runtime_error(path + ": not a team classifier (" + e.msg + ")");
   }
   if (!svm->isTrained() || svm->getVarCount() != kFeatures || names.size() < 2) {
     throw std::runtime_error(path + ": not a team classifier for these features (or fewer than two teams)");
   }
+  if (kind != static_cast<int>(TeamFeatures::kObject) && kind != static_cast<int>(TeamFeatures::kMarker)) {
+    throw std::runtime_error(path + ": unknown percept_team_features " + std::to_string(kind));
+  }
+  if (!(margin >= 0 && margin <= 2)) throw std::runtime_error(path + ": percept_margin out of range (0..2)");
+  kind_ = static_cast<TeamFeatures>(kind);
+  margin_ = margin;
   svm_ = svm;
   names_ = names;
 }

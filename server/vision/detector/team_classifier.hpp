@@ -1,7 +1,13 @@
 #pragma once
 // TeamClassifier: tells robots apart by the colour of their top marker (the
-// paper's robots carry a team colour on top). An RBF SVM on the colour of
-// the most saturated pixels of the window's upper middle (features()).
+// paper's robots carry a team colour on top), and goals by their own
+// colour. An RBF SVM on the colour of the most saturated pixels of the
+// window's part where the colour is (features()):
+// - kMarker (robots): the marker lies on the dark body's top face, so only
+//   the columns the body fills, from just above its top edge to half-way
+//   down, count: a goal or another robot beside or behind the robot does
+//   not (before, a yellow goal behind a blue robot seen edge-on often won);
+// - kObject (goals): the upper middle of the window.
 
 #include <string>
 #include <vector>
@@ -11,8 +17,12 @@
 
 namespace percept::vision {
 
+enum class TeamFeatures { kObject = 1, kMarker = 2 };
+
 class TeamClassifier {
  public:
+  // `margin`: the windows' crop margin round the object's box.
+  explicit TeamClassifier(TeamFeatures kind = TeamFeatures::kMarker, double margin = 0.15) : kind_(kind), margin_(margin) {}
   // `windows[i]` is a colour window of a robot of team `teams[i]`.
   void train(const std::vector<cv::Mat>& windows, const std::vector<std::string>& teams);
   std::string classify(const cv::Mat& bgr_window) const;
@@ -21,12 +31,16 @@ class TeamClassifier {
 
   void save(const std::string& path) const;
   // Throws std::runtime_error naming the file when it is missing or wrong.
+  // The feature kind is the file's (kObject for files without one).
   void load(const std::string& path);
 
   static constexpr int kFeatures = 66;
-  static cv::Mat features(const cv::Mat& bgr_window);  // 1 x kFeatures, CV_32F
+  cv::Mat features(const cv::Mat& bgr_window) const;  // 1 x kFeatures, CV_32F
+  TeamFeatures kind() const { return kind_; }
 
  private:
+  TeamFeatures kind_;
+  double margin_;
   cv::Ptr<cv::ml::SVM> svm_;
   std::vector<std::string> names_;
 };
