@@ -8,6 +8,7 @@ outside: 0.5
 channel: cr
 shape: sphere
 refine: blob
+one_per_team: false
 teams: []
 model: cascade+svm
 dataset: build/datasets/train
@@ -27,6 +28,7 @@ settings:
     channel: cr
     shape: sphere
     refine: blob
+    one_per_team: false
     window_aspect: 1
     stages: 15
     min_hit_rate: 0.9995

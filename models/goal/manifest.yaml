@@ -7,7 +7,8 @@ size_spread: 0.181504
 outside: 0.5
 channel: cb
 shape: box
-refine: none
+refine: colour
+one_per_team: true
 teams: [blue, yellow]
 model: cascade+svm
 dataset: build/datasets/goal-train
@@ -26,7 +27,8 @@ settings:
     window_px: 12
     channel: cb
     shape: box
-    refine: none
+    refine: colour
+    one_per_team: true
     window_aspect: 3
     stages: 15
     min_hit_rate: 0.9995

@@ -1,4 +1,5 @@
 # percept-train 0.1.0
+# team.yml.gz: retrained by `percept-train team` (train.team_colour: marker) on the same dataset
 class: robot
 voc_names: [teammate, opponent]
 margin: 0.15
@@ -8,6 +9,7 @@ outside: 0.5
 channel: grey
 shape: box
 refine: none
+one_per_team: false
 teams: [blue, yellow]
 model: cascade+svm
 dataset: build/datasets/train
@@ -27,6 +29,7 @@ settings:
     channel: grey
     shape: box
     refine: none
+    one_per_team: false
     window_aspect: 1
     stages: 15
     min_hit_rate: 0.9995

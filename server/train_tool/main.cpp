@@ -47,6 +47,7 @@ struct TrainSettings {
   std::string shape = "box";
   std::string refine = "none";
   std::string team_colour = "marker";
+  bool one_per_team = false;
   std::uint32_t stages = 15;
   double min_hit_rate = 0.995;
   double max_false_alarm = 0.5;
@@ -74,9 +75,12 @@ struct TrainSettings {
     r.add_choice("train.team_colour", &team_colour, {"marker", "object"},
                  "where the team colour is: marker, on top of a dark body (robots), or object, the object's own "
                  "(goals)");
-    r.add_choice("train.refine", &refine, {"none", "blob"},
+    r.add_choice("train.refine", &refine, {"none", "blob", "colour"},
                  "how the detector refines a box: blob, the bright region of the channel at the window's centre "
-                 "(for objects that stand out in it: the ball in Cr)");
+                 "(objects that stand out in it: the ball in Cr); colour, the regions of a strong colour in a chroma "
+                 "channel, windows without one dropped (goals in Cb)");
+    r.add("train.one_per_team", &one_per_team,
+          "at most one object of each team is in view (goals): the detector merges its detections into one");
     r.add("train.window_aspect", &window_aspect, "cascade window width / height (goals are wide)");
     r.add("train.stages", &stages, "cascade stages (the paper: 15)");
     r.add("train.min_hit_rate", &min_hit_rate, "each stage keeps at least this share of the positives");
@@ -291,7 +295,7 @@ int main(int argc, char** argv) {
     std::ofstream m(fs::path(out) / "manifest.yaml");
     m << "# percept-train " << kVersion << "\nclass: " << cls << "\nvoc_names: [";
     for (std::size_t i = 0; i < g.voc_names.size(); ++i) m << (i ? ", " : "") << g.voc_names[i];
-    m << "]\nmargin: " << ts.margin << "\nobject_size_cm: " << size_cm << "\nsize_spread: " << spread << "\noutside: " << ts.outside << "\nchannel: " << ts.channel << "\nshape: " << ts.shape << "\nrefine: " << ts.refine << "\nteams: [";
+    m << "]\nmargin: " << ts.margin << "\nobject_size_cm: " << size_cm << "\nsize_spread: " << spread << "\noutside: " << ts.outside << "\nchannel: " << ts.channel << "\nshape: " << ts.shape << "\nrefine: " << ts.refine << "\none_per_team: " << (ts.one_per_team ? "true" : "false") << "\nteams: [";
     bool first = true;
     for (const auto& t : teams) {
       m << (first ? "" : ", ") << t;

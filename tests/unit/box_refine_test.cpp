@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision/detector/box_refine.hpp"
+#include "vision/detector/detector.hpp"
 
 namespace percept::vision {
 namespace {
@@ -48,6 +49,56 @@ TEST(RefineBlob, NothingBrightOrSomethingElseKeepsTheWindowBox) {
   EXPECT_FALSE(refine_blob(line, cv::Rect(40, 30, 30, 30), cv::Rect(44, 34, 22, 22)));
   EXPECT_EQ(parse_refine("blob"), Refine::kBlob);
   EXPECT_THROW(parse_refine("blobby"), std::invalid_argument);
+}
+
+// Cb of a yellow goal (far below neutral) in two parts beside a robot
+// (neutral), over carpet (a little below neutral) and a white wall.
+cv::Mat goal_scene() {
+  cv::Mat cb(120, 200, CV_8UC1, cv::Scalar(128));  // wall
+  cb.rowRange(70, 120).setTo(100);                 // carpet
+  cb(cv::Rect(40, 40, 120, 36)).setTo(55);         // the goal
+  cb(cv::Rect(90, 30, 30, 60)).setTo(127);         // a robot in front of it
+  cv::Mat noise(cb.size(), CV_8UC1);
+  cv::RNG(3).fill(noise, cv::RNG::UNIFORM, 0, 6);
+  return cb + noise;
+}
+
+TEST(RefineColour, TheGoalsColouredPartsGiveItsBox) {
+  const cv::Mat cb = goal_scene();
+  const auto r = refine_colour(cb, cv::Rect(30, 20, 150, 60));
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(r->x, 40, 1);
+  EXPECT_NEAR(r->y, 40, 1);
+  EXPECT_NEAR(r->br().x, 160, 1);
+  EXPECT_NEAR(r->br().y, 76, 1);
+}
+
+TEST(RefineColour, AWindowWithoutAStrongColourIsDropped) {
+  const cv::Mat cb = goal_scene();
+  EXPECT_FALSE(refine_colour(cb, cv::Rect(0, 60, 40, 60)));  // wall over carpet: 28 off neutral
+  EXPECT_FALSE(refine_colour(cb, cv::Rect(160, 0, 40, 60)));  // the wall alone
+  EXPECT_EQ(parse_refine("colour"), Refine::kColour);
+}
+
+TEST(MergePerTeam, OneDetectionPerTeamTheUnionOfItsParts) {
+  std::vector<Detection> d(4);
+  d[0].cls = "ball";  // another model's, before `first`: untouched
+  d[0].box = {0, 0, 5, 5};
+  d[1].team = "yellow";
+  d[1].box = {10, 10, 20, 10};
+  d[1].confidence = 0.6;
+  d[2].team = "blue";
+  d[2].box = {100, 10, 20, 10};
+  d[3].team = "yellow";
+  d[3].box = {40, 12, 20, 12};
+  d[3].confidence = 0.9;
+  merge_per_team(d, 1);
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_EQ(d[0].box, cv::Rect(0, 0, 5, 5));
+  EXPECT_EQ(d[1].box, cv::Rect(10, 10, 50, 14));
+  EXPECT_DOUBLE_EQ(d[1].confidence, 0.9);
+  EXPECT_DOUBLE_EQ(d[1].centroid.x, 35);
+  EXPECT_EQ(d[2].team, "blue");
 }
 
 }  // namespace

@@ -10,13 +10,15 @@ namespace {
 // Grey levels between the object's and the background's mean (the ball in
 // Cr is 60..90 above the carpet; a white line 20).
 constexpr double kMinContrast = 30;
+constexpr double kMinChroma = 30;  // off neutral (128), for refine_colour
 
 }  // namespace
 
 Refine parse_refine(const std::string& name) {
   if (name == "none") return Refine::kNone;
   if (name == "blob") return Refine::kBlob;
-  throw std::invalid_argument("unknown box refinement '" + name + "' (none | blob)");
+  if (name == "colour") return Refine::kColour;
+  throw std::invalid_argument("unknown box refinement '" + name + "' (none | blob | colour)");
 }
 
 std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box) {
@@ -48,6 +50,31 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
   const double inter = (r & box).area();
   if (inter < 0.3 * (r.area() + box.area() - inter)) return std::nullopt;
   return r;
+}
+
+std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window) {
+  const cv::Rect roi = window & cv::Rect({0, 0}, chroma.size());
+  if (roi.width < 4 || roi.height < 4) return std::nullopt;
+  const cv::Mat c = chroma(roi);
+  cv::Mat high, low;
+  cv::threshold(c, high, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  low = ~high;
+  const double mean_high = cv::mean(c, high)[0], mean_low = cv::mean(c, low)[0];
+  if (mean_high - mean_low < kMinContrast) return std::nullopt;
+  const bool high_is_colour = mean_high - 128 > 128 - mean_low;
+  if ((high_is_colour ? mean_high - 128 : 128 - mean_low) < kMinChroma) return std::nullopt;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(high_is_colour ? high : low, labels, stats, centroids, 8, CV_32S);
+  int largest = 0;
+  for (int i = 1; i < n; ++i) largest = std::max(largest, stats.at<int>(i, cv::CC_STAT_AREA));
+  cv::Rect box;
+  for (int i = 1; i < n; ++i) {
+    if (stats.at<int>(i, cv::CC_STAT_AREA) * 5 < largest) continue;  // specks
+    box |= cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),
+                    stats.at<int>(i, cv::CC_STAT_HEIGHT));
+  }
+  if (box.empty()) return std::nullopt;
+  return box + roi.tl();
 }
 
 }  // namespace percept::vision

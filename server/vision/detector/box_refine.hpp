@@ -14,8 +14,8 @@
 
 namespace percept::vision {
 
-enum class Refine { kNone, kBlob };
-Refine parse_refine(const std::string& name);  // none | blob; throws std::invalid_argument
+enum class Refine { kNone, kBlob, kColour };
+Refine parse_refine(const std::string& name);  // none | blob | colour; throws std::invalid_argument
 
 // The box of the bright connected region of `channel` (8-bit) inside
 // `window` that holds the window's centre, or else the largest such region
@@ -23,5 +23,14 @@ Refine parse_refine(const std::string& name);  // none | blob; throws std::inval
 // bright part is under 30 grey levels above the rest, or its box overlaps
 // `box` by IoU under 0.3).
 std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box);
+
+// For objects of a strong colour in a chroma channel (goals in Cb: yellow
+// far below neutral 128, blue far above): Otsu's threshold splits the
+// window, the part farther from neutral is the object's colour, and the box
+// is that of its sizeable regions (a goal may show in parts beside the
+// robots in front of it). nullopt, and the detection is dropped, when that
+// part is not a colour (under 40 from neutral: the carpet's green is 30) or
+// not clearly apart from the rest (under 30).
+std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window);
 
 }  // namespace percept::vision

@@ -47,6 +47,7 @@ ModelInfo parse_model_info(const std::string& yaml, const std::string& path) {
     m.voc_names = y["voc_names"] ? y["voc_names"].as<std::vector<std::string>>() : std::vector<std::string>{m.cls};
     if (y["channel"]) m.channel = parse_channel(y["channel"].as<std::string>());
     if (y["refine"]) m.refine = parse_refine(y["refine"].as<std::string>());
+    if (y["one_per_team"]) m.one_per_team = y["one_per_team"].as<bool>();
     if (y["teams"]) m.teams = y["teams"].as<std::vector<std::string>>();
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": not a model manifest (" + e.what() + ")");
@@ -99,6 +100,22 @@ std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, c
 }
 
 }  // namespace
+
+void merge_per_team(std::vector<Detection>& dets, std::size_t first) {
+  std::vector<Detection> merged;
+  for (std::size_t i = first; i < dets.size(); ++i) {
+    auto same = std::find_if(merged.begin(), merged.end(), [&](const Detection& m) { return m.team == dets[i].team; });
+    if (same == merged.end()) {
+      merged.push_back(dets[i]);
+      continue;
+    }
+    same->box |= dets[i].box;
+    same->confidence = std::max(same->confidence, dets[i].confidence);
+    same->centroid = {same->box.x + same->box.width / 2.0, same->box.y + same->box.height / 2.0};
+  }
+  dets.resize(first);
+  dets.insert(dets.end(), merged.begin(), merged.end());
+}
 
 std::shared_ptr<const GroundPrior> Detector::prior_for(std::size_t model, const camera::CameraModel& camera,
                                                       const Eigen::Isometry3d& pose) const {
@@ -170,6 +187,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     ms.svm_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
     ms.cascade_accepted = static_cast<long>(groups.size());
     ms.svm_rejected = static_cast<long>(groups.size() - kept.size());
+    const std::size_t first = out.size();
     for (const std::size_t i : suppress_overlaps(kept, scores)) {
       Detection d;
       d.cls = m.info.cls;
@@ -177,12 +195,17 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       if (d.box.empty()) continue;
       if (m.info.refine == Refine::kBlob) {
         if (const auto r = refine_blob(it->second, kept[i], d.box)) d.box = *r;
+      } else if (m.info.refine == Refine::kColour) {
+        const auto r = refine_colour(it->second, kept[i]);
+        if (!r) continue;  // not of a colour: a false alarm
+        d.box = *r;
       }
       d.centroid = {d.box.x + d.box.width / 2.0, d.box.y + d.box.height / 2.0};
       d.confidence = o.svm_stage ? SvmStage::confidence(scores[i]) : 0.5;
       if (m.team) d.team = m.team->classify(window_pixels(bgr, kept[i]));
       out.push_back(d);
     }
+    if (m.info.one_per_team) merge_per_team(out, first);
     if (stats) stats->push_back(std::move(ms));
   }
   return out;

@@ -49,6 +49,10 @@ struct ModelInfo {
   double outside = 0;           // share of a window that may pass the image edge
   Channel channel = Channel::kGrey;  // what the cascade looks at
   Refine refine = Refine::kNone;     // how the box is refined (box_refine.hpp)
+  // At most one object of each team in view (a field has one goal of each
+  // colour): its detections, parts of it between occluding robots, are
+  // one detection, their union.
+  bool one_per_team = false;
 };
 
 struct ClassModel {
@@ -82,6 +86,10 @@ struct DetectOptions {
   double prior_tolerance = 0;
   bool svm_stage = true;      // false: the cascade alone (to compare)
 };
+
+// Detections [first, end) of one model become one per team: the union of
+// their boxes, at the best confidence (ModelInfo::one_per_team).
+void merge_per_team(std::vector<Detection>& detections, std::size_t first);
 
 class Detector {
  public:
