@@ -8,7 +8,7 @@ size_spread: 0.0541755
 outside: 0.5
 channel: grey
 shape: box
-refine: none
+refine: dark_blob
 one_per_team: false
 teams: [blue, yellow]
 model: cascade+svm
@@ -28,7 +28,7 @@ settings:
     window_px: 20
     channel: grey
     shape: box
-    refine: none
+    refine: dark_blob
     one_per_team: false
     window_aspect: 1
     stages: 15

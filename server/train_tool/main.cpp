@@ -75,10 +75,11 @@ struct TrainSettings {
     r.add_choice("train.team_colour", &team_colour, {"marker", "object"},
                  "where the team colour is: marker, on top of a dark body (robots), or object, the object's own "
                  "(goals)");
-    r.add_choice("train.refine", &refine, {"none", "blob", "colour"},
+    r.add_choice("train.refine", &refine, {"none", "blob", "dark_blob", "colour"},
                  "how the detector refines a box: blob, the bright region of the channel at the window's centre "
-                 "(objects that stand out in it: the ball in Cr); colour, the regions of a strong colour in a chroma "
-                 "channel, windows without one dropped (goals in Cb)");
+                 "(objects that stand out in it: the ball in Cr); dark_blob, the dark one (robots' bodies in grey); "
+                 "colour, the regions of a strong colour in a chroma channel, windows without one dropped (goals in "
+                 "Cb)");
     r.add("train.one_per_team", &one_per_team,
           "at most one object of each team is in view (goals): the detector merges its detections into one");
     r.add("train.window_aspect", &window_aspect, "cascade window width / height (goals are wide)");

@@ -31,6 +31,16 @@ TEST(RefineBlob, TheDiscsOwnBoxReplacesAnOffAndTooSmallWindowBox) {
   EXPECT_NEAR(r->height, 25, 1);
 }
 
+TEST(RefineBlob, ADarkBodyCutByTheTopEdgeGivesItsVisiblePart) {
+  cv::Mat img = scene({-100, -100}, 1);
+  cv::rectangle(img, cv::Rect(50, 0, 40, 30), cv::Scalar(30), cv::FILLED);  // a robot's lower body at the top
+  // The window reaches past the top edge; its box (clipped) runs far below the body.
+  const auto r = refine_blob(img, cv::Rect(40, -30, 60, 80), cv::Rect(48, 0, 44, 42), true);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(*r, cv::Rect(50, 0, 40, 30));
+  EXPECT_FALSE(refine_blob(img, cv::Rect(40, -30, 60, 80), cv::Rect(48, 0, 44, 42), false) == cv::Rect(50, 0, 40, 30));
+}
+
 TEST(RefineBlob, AWindowAtTheImageEdgeGivesTheVisiblePart) {
   const cv::Mat img = scene({5, 60}, 12);  // cut by the left edge: x 0..17
   const auto r = refine_blob(img, cv::Rect(-12, 44, 32, 32), cv::Rect(-8, 48, 24, 24));

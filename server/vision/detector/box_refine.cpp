@@ -17,17 +17,19 @@ constexpr double kMinChroma = 30;  // off neutral (128), for refine_colour
 Refine parse_refine(const std::string& name) {
   if (name == "none") return Refine::kNone;
   if (name == "blob") return Refine::kBlob;
+  if (name == "dark_blob") return Refine::kDarkBlob;
   if (name == "colour") return Refine::kColour;
-  throw std::invalid_argument("unknown box refinement '" + name + "' (none | blob | colour)");
+  throw std::invalid_argument("unknown box refinement '" + name + "' (none | blob | dark_blob | colour)");
 }
 
-std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box) {
+std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box, bool dark) {
   const cv::Rect roi = window & cv::Rect({0, 0}, channel.size());
   if (roi.width < 4 || roi.height < 4) return std::nullopt;
   cv::Mat mask, labels, stats, centroids;
   cv::threshold(channel(roi), mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
   // Otsu splits anything, noise too: the two parts must differ clearly.
   if (cv::mean(channel(roi), mask)[0] - cv::mean(channel(roi), ~mask)[0] < kMinContrast) return std::nullopt;
+  if (dark) mask = ~mask;
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   const cv::Point centre(window.x + window.width / 2 - roi.x, window.y + window.height / 2 - roi.y);
   int best = 0;

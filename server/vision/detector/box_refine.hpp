@@ -1,6 +1,6 @@
 #pragma once
 // Box refinement for objects that stand out in their model's channel (the
-// ball in Cr): the grouped window's box is the mean of neighbouring
+// ball bright in Cr, robots' bodies dark in grey): the grouped window's box is the mean of neighbouring
 // windows, a few pixels off and a scale step too small or large, which for
 // a small ball is the difference between IoU 0.45 and 0.8. The object's own
 // pixels give its box exactly: Otsu's threshold over the window splits it
@@ -14,15 +14,17 @@
 
 namespace percept::vision {
 
-enum class Refine { kNone, kBlob, kColour };
-Refine parse_refine(const std::string& name);  // none | blob | colour; throws std::invalid_argument
+enum class Refine { kNone, kBlob, kDarkBlob, kColour };
+// none | blob | dark_blob | colour; throws std::invalid_argument
+Refine parse_refine(const std::string& name);
 
 // The box of the bright connected region of `channel` (8-bit) inside
 // `window` that holds the window's centre, or else the largest such region
 // overlapping `box`; nullopt when there is none or it is implausible (the
 // bright part is under 30 grey levels above the rest, or its box overlaps
 // `box` by IoU under 0.3).
-std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box);
+// `dark`: the dark region instead (robots' bodies in grey).
+std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box, bool dark = false);
 
 // For objects of a strong colour in a chroma channel (goals in Cb: yellow
 // far below neutral 128, blue far above): Otsu's threshold splits the

@@ -193,8 +193,8 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       d.cls = m.info.cls;
       d.box = object_box(kept[i], m.info.margin) & image;
       if (d.box.empty()) continue;
-      if (m.info.refine == Refine::kBlob) {
-        if (const auto r = refine_blob(it->second, kept[i], d.box)) d.box = *r;
+      if (m.info.refine == Refine::kBlob || m.info.refine == Refine::kDarkBlob) {
+        if (const auto r = refine_blob(it->second, kept[i], d.box, m.info.refine == Refine::kDarkBlob)) d.box = *r;
       } else if (m.info.refine == Refine::kColour) {
         const auto r = refine_colour(it->second, kept[i]);
         if (!r) continue;  // not of a colour: a false alarm
