@@ -14,19 +14,20 @@ model: cascade+svm
 dataset: build/datasets/goal-train
 images: 2000
 positives: 1556
-training_seconds: 233.404
+training_seconds: 131.716
 stages_trained: 15
 features_used: 282
 svm_negatives: 2500
-svm_threshold: -1.35035
+svm_threshold: -0.694967
 svm_held_out_hit_rate: 1
-svm_held_out_false_alarm: 0.512
+svm_held_out_false_alarm: 0.194
 settings:
   train:
     voc_names: ""
     window_px: 12
     channel: cb
     shape: box
+    team_colour: object
     refine: colour
     one_per_team: true
     window_aspect: 3
@@ -39,7 +40,7 @@ settings:
     svm_negatives: 2500
     svm_positives: 2000
     svm_min_hit_rate: 0.999
-    svm_window_px: 18
+    svm_window_px: 12
     min_box_px: 8
     margin: 0.15
     outside: 0.5
