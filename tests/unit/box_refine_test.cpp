@@ -83,6 +83,16 @@ TEST(RefineColour, TheGoalsColouredPartsGiveItsBox) {
   EXPECT_NEAR(r->br().y, 76, 1);
 }
 
+TEST(RefineColour, AWindowOnPartOfTheGoalGrowsToTheWholeColouredRegion) {
+  const cv::Mat cb = goal_scene();
+  // The window ends at x 70; the goal's left part runs on to the robot at 90.
+  const auto r = refine_colour(cb, cv::Rect(30, 20, 40, 60));
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(r->x, 40, 1);
+  EXPECT_NEAR(r->br().x, 90, 4);  // grown at a quarter of the resolution
+  EXPECT_NEAR(r->br().y, 76, 4);
+}
+
 TEST(RefineColour, AWindowWithoutAStrongColourIsDropped) {
   const cv::Mat cb = goal_scene();
   EXPECT_FALSE(refine_colour(cb, cv::Rect(0, 60, 40, 60)));  // wall over carpet: 28 off neutral

@@ -59,7 +59,7 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
   if (roi.width < 4 || roi.height < 4) return std::nullopt;
   const cv::Mat c = chroma(roi);
   cv::Mat high, low;
-  cv::threshold(c, high, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  const double split = cv::threshold(c, high, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
   low = ~high;
   const double mean_high = cv::mean(c, high)[0], mean_low = cv::mean(c, low)[0];
   if (mean_high - mean_low < kMinContrast) return std::nullopt;
@@ -76,7 +76,31 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
                     stats.at<int>(i, cv::CC_STAT_HEIGHT));
   }
   if (box.empty()) return std::nullopt;
-  return box + roi.tl();
+  box += roi.tl();
+  // The window may show only part of the object (a goal seen close or from
+  // the side is wider than any window): the regions clearly of the same
+  // colour (half-way from the split to the colour's mean: the carpet, near
+  // the split in bright light, must not join) that the box touches, over
+  // the whole image at a quarter of its size, extend it.
+  constexpr int kShrink = 4;
+  cv::Mat small, colour;
+  cv::resize(chroma, small, {chroma.cols / kShrink, chroma.rows / kShrink}, 0, 0, cv::INTER_AREA);
+  const double clearly = (split + (high_is_colour ? mean_high : mean_low)) / 2;
+  cv::threshold(small, colour, clearly, 255, high_is_colour ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV);
+  const int m = cv::connectedComponentsWithStats(colour, labels, stats, centroids, 8, CV_32S);
+  const cv::Rect touched = cv::Rect(box.x / kShrink, box.y / kShrink, std::max(1, box.width / kShrink), std::max(1, box.height / kShrink)) &
+                           cv::Rect({0, 0}, small.size());
+  std::vector<bool> touches(static_cast<std::size_t>(m), false);
+  for (int r = touched.y; r < touched.br().y; ++r) {
+    for (int col = touched.x; col < touched.br().x; ++col) touches[static_cast<std::size_t>(labels.at<int>(r, col))] = true;
+  }
+  for (int i = 1; i < m; ++i) {
+    if (!touches[static_cast<std::size_t>(i)]) continue;
+    const cv::Rect grown(stats.at<int>(i, cv::CC_STAT_LEFT) * kShrink, stats.at<int>(i, cv::CC_STAT_TOP) * kShrink,
+                         stats.at<int>(i, cv::CC_STAT_WIDTH) * kShrink, stats.at<int>(i, cv::CC_STAT_HEIGHT) * kShrink);
+    box |= grown & cv::Rect({0, 0}, chroma.size());
+  }
+  return box;
 }
 
 }  // namespace percept::vision

@@ -30,7 +30,9 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
 // far below neutral 128, blue far above): Otsu's threshold splits the
 // window, the part farther from neutral is the object's colour, and the box
 // is that of its sizeable regions (a goal may show in parts beside the
-// robots in front of it). nullopt, and the detection is dropped, when that
+// robots in front of it), grown by the regions clearly of that colour it
+// touches outside the window (a goal seen close is wider than any
+// window). nullopt, and the detection is dropped, when that
 // part is not a colour (under 40 from neutral: the carpet's green is 30) or
 // not clearly apart from the rest (under 30).
 std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window);
