@@ -10,7 +10,7 @@ namespace {
 // Grey levels between the object's and the background's mean (the ball in
 // Cr is 60..90 above the carpet; a white line 20).
 constexpr double kMinContrast = 30;
-constexpr double kMinChroma = 30;  // off neutral (128), for refine_colour
+constexpr double kMinChroma = 30;  // off neutral (128), for refine_colour: see the header
 
 }  // namespace
 

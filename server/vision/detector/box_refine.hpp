@@ -32,9 +32,10 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
 // is that of its sizeable regions (a goal may show in parts beside the
 // robots in front of it), grown by the regions clearly of that colour it
 // touches outside the window (a goal seen close is wider than any
-// window). nullopt, and the detection is dropped, when that
-// part is not a colour (under 40 from neutral: the carpet's green is 30) or
-// not clearly apart from the rest (under 30).
+// window). nullopt, and the detection is dropped, when that part is not a
+// colour (under 30 from neutral: at 40, half the goals were lost, blue
+// ones in dim light among them) or not clearly apart from the rest (under
+// 30: the carpet against a white line or a robot).
 std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window);
 
 }  // namespace percept::vision
