@@ -78,41 +78,14 @@ TEST(ColourBaseline, TheColourTableRoundTripsAndABadFileIsNamed) {
   EXPECT_THROW(parse_kernel("cubic"), std::invalid_argument);
 }
 
+const cv::Scalar kYellowMarker(30, 210, 230), kBlueMarker(200, 90, 30);
+
 cv::Mat robot_window(cv::RNG& rng, const cv::Scalar& marker) {
   cv::Mat w(40, 40, CV_8UC3, cv::Scalar(15, 15, 18));
   cv::ellipse(w, {20, 8}, {10, 4}, 0, 0, 360, marker, cv::FILLED);
   cv::Mat noise(w.size(), CV_8UC3);
   rng.fill(noise, cv::RNG::UNIFORM, 0, 20);
   return w + noise;
-}
-
-TEST(TeamClassifier, TellsTheMarkerColoursApartAndRoundTrips) {
-  cv::RNG rng(7);
-  std::vector<cv::Mat> windows;
-  std::vector<std::string> teams;
-  for (int i = 0; i < 40; ++i) {
-    windows.push_back(robot_window(rng, cv::Scalar(30, 210, 230)));
-    teams.push_back("yellow");
-    windows.push_back(robot_window(rng, cv::Scalar(200, 90, 30)));
-    teams.push_back("blue");
-  }
-  TeamClassifier t;
-  t.train(windows, teams);
-  int right = 0;
-  for (int i = 0; i < 20; ++i) {
-    right += t.classify(robot_window(rng, cv::Scalar(30, 210, 230))) == "yellow";
-    right += t.classify(robot_window(rng, cv::Scalar(200, 90, 30))) == "blue";
-  }
-  EXPECT_EQ(right, 40);
-  const auto p = std::filesystem::temp_directory_path() / ("percept-team-" + std::to_string(::getpid()) + ".yml.gz");
-  t.save(p.string());
-  TeamClassifier back;
-  back.load(p.string());
-  EXPECT_EQ(back.teams(), (std::vector<std::string>{"blue", "yellow"}));
-  EXPECT_EQ(back.classify(robot_window(rng, cv::Scalar(200, 90, 30))), "blue");
-  std::filesystem::remove(p);
-  EXPECT_THROW(back.load(p.string()), std::runtime_error);
-  EXPECT_THROW(t.train({windows[0]}, {"yellow"}), std::invalid_argument);
 }
 
 // A robot seen edge-on in front of a yellow goal: a dark body narrower than
@@ -129,25 +102,46 @@ cv::Mat edge_on_robot(cv::RNG& rng, const cv::Scalar& marker) {
   return w + noise;
 }
 
-TEST(TeamClassifier, AMarkerSeenEdgeOnBeatsAGoalBesideTheRobot) {
-  cv::RNG rng(11);
+// Trains `t` on 40 windows of each team that `make` draws, then returns how
+// many of 20 more of each it classifies right.
+int right_of_40(TeamClassifier& t, cv::Mat (*make)(cv::RNG&, const cv::Scalar&), cv::RNG& rng) {
   std::vector<cv::Mat> windows;
   std::vector<std::string> teams;
   for (int i = 0; i < 40; ++i) {
-    windows.push_back(edge_on_robot(rng, cv::Scalar(30, 210, 230)));
+    windows.push_back(make(rng, kYellowMarker));
     teams.push_back("yellow");
-    windows.push_back(edge_on_robot(rng, cv::Scalar(210, 100, 30)));
+    windows.push_back(make(rng, kBlueMarker));
     teams.push_back("blue");
   }
-  TeamClassifier t(TeamFeatures::kMarker);
   t.train(windows, teams);
   int right = 0;
   for (int i = 0; i < 20; ++i) {
-    right += t.classify(edge_on_robot(rng, cv::Scalar(30, 210, 230))) == "yellow";
-    right += t.classify(edge_on_robot(rng, cv::Scalar(210, 100, 30))) == "blue";
+    right += t.classify(make(rng, kYellowMarker)) == "yellow";
+    right += t.classify(make(rng, kBlueMarker)) == "blue";
   }
-  EXPECT_GE(right, 38);
-  // The kind is kept in the file; a file without one is an object classifier.
+  return right;
+}
+
+TEST(TeamClassifier, TellsTheMarkerColoursApartAndRoundTrips) {
+  cv::RNG rng(7);
+  TeamClassifier t;
+  EXPECT_EQ(right_of_40(t, robot_window, rng), 40);
+  const auto p = std::filesystem::temp_directory_path() / ("percept-team-" + std::to_string(::getpid()) + ".yml.gz");
+  t.save(p.string());
+  TeamClassifier back;
+  back.load(p.string());
+  EXPECT_EQ(back.teams(), (std::vector<std::string>{"blue", "yellow"}));
+  EXPECT_EQ(back.classify(robot_window(rng, kBlueMarker)), "blue");
+  std::filesystem::remove(p);
+  EXPECT_THROW(back.load(p.string()), std::runtime_error);
+  EXPECT_THROW(t.train({robot_window(rng, kBlueMarker)}, {"yellow"}), std::invalid_argument);
+}
+
+TEST(TeamClassifier, AMarkerSeenEdgeOnBeatsAGoalBesideTheRobot) {
+  cv::RNG rng(11);
+  TeamClassifier t(TeamFeatures::kMarker);
+  EXPECT_GE(right_of_40(t, edge_on_robot, rng), 38);
+  // The feature kind travels with the file.
   const auto p = std::filesystem::temp_directory_path() / ("percept-team-kind-" + std::to_string(::getpid()) + ".yml");
   t.save(p.string());
   TeamClassifier back(TeamFeatures::kObject);
