@@ -27,6 +27,12 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
            const std::vector<vision::Detection>& dets, const vision::ModelStats& st, Tally& t) {
   ++t.images;
   t.cascade_ms += st.cascade_ms;
+  t.prior_ms += st.prior_ms;
+  t.channel_ms += st.channel_ms;
+  t.resize_ms += st.scan.resize_ms;
+  t.integral_ms += st.scan.integral_ms;
+  t.windows_ms += st.scan.windows_ms;
+  t.band_pixels += st.scan.band_pixels;
   t.svm_ms += st.svm_ms;
   t.windows += st.scan.windows;
   t.cascade_accepted += st.cascade_accepted;

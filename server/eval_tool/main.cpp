@@ -82,6 +82,10 @@ void print_details(const std::map<Row, eval::Tally>& tally) {
     for (long r : t.rejected_at) std::printf(" %.0f", static_cast<double>(r) / n);
     std::printf("; %.1f accepted by the cascade, %.1f of them rejected by the SVM\n",
                 static_cast<double>(t.cascade_accepted) / n, static_cast<double>(t.svm_rejected) / n);
+    std::printf("  cascade %.2f ms per frame: ground prior %.2f, channel %.2f, resizing %.2f, integral tables %.2f, "
+                "windows %.2f (%.2f Mpx of bands)\n",
+                t.cascade_ms / n, t.prior_ms / n, t.channel_ms / n, t.resize_ms / n, t.integral_ms / n, t.windows_ms / n,
+                static_cast<double>(t.band_pixels) / n / 1e6);
   }
 }
 

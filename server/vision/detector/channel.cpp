@@ -14,17 +14,22 @@ Channel parse_channel(const std::string& n) {
   throw std::invalid_argument("unknown channel '" + n + "' (grey | y | cr | cb)");
 }
 
-cv::Mat channel_of(const cv::Mat& bgr, Channel c, cv::Mat* ycc) {
-  cv::Mat out;
+cv::Mat channel_of(const cv::Mat& bgr, Channel c) {
+  FrameChannels f(bgr);
+  return f.get(c);
+}
+
+const cv::Mat& FrameChannels::get(Channel c) {
   if (c == Channel::kGrey) {
-    cv::cvtColor(bgr, out, cv::COLOR_BGR2GRAY);
-    return out;
+    if (grey_.empty()) cv::cvtColor(bgr_, grey_, cv::COLOR_BGR2GRAY);
+    return grey_;
   }
-  cv::Mat local;
-  cv::Mat& y = ycc ? *ycc : local;
-  if (y.empty()) cv::cvtColor(bgr, y, cv::COLOR_BGR2YCrCb);
-  cv::extractChannel(y, out, c == Channel::kY ? 0 : c == Channel::kCr ? 1 : 2);
-  return out;
+  if (ycc_[0].empty()) {
+    cv::Mat ycc;
+    cv::cvtColor(bgr_, ycc, cv::COLOR_BGR2YCrCb);
+    cv::split(ycc, ycc_);
+  }
+  return ycc_[c == Channel::kY ? 0 : c == Channel::kCr ? 1 : 2];
 }
 
 }  // namespace percept::vision

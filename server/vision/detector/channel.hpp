@@ -15,8 +15,20 @@ namespace percept::vision {
 
 enum class Channel { kGrey, kY, kCr, kCb };
 Channel parse_channel(const std::string& name);  // grey | y | cr | cb; throws std::invalid_argument
-// CV_8UC1. `ycc` (may be null) keeps the YCrCb conversion for the next
-// channel of the same image.
-cv::Mat channel_of(const cv::Mat& bgr, Channel c, cv::Mat* ycc = nullptr);
+// CV_8UC1.
+cv::Mat channel_of(const cv::Mat& bgr, Channel c);
+
+// The channels of one frame, each converted on first use: Y, Cr and Cb
+// come from one YCrCb conversion split into its planes (the ball's model
+// wants Cr and the goal's Cb of the same frame).
+class FrameChannels {
+ public:
+  explicit FrameChannels(const cv::Mat& bgr) : bgr_(bgr) {}
+  const cv::Mat& get(Channel c);
+
+ private:
+  const cv::Mat& bgr_;
+  cv::Mat grey_, ycc_[3];
+};
 
 }  // namespace percept::vision

@@ -138,8 +138,7 @@ std::shared_ptr<const GroundPrior> Detector::prior_for(std::size_t model, const 
 
 std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions& o, const Eigen::Isometry3d* pose,
                                         std::vector<ModelStats>* stats) const {
-  std::map<Channel, cv::Mat> channels;  // each converted once per frame
-  cv::Mat ycc;
+  FrameChannels channels(bgr);  // each converted once per frame
   const camera::CameraModel camera = camera_.intrinsics().width_px == bgr.cols && camera_.intrinsics().height_px == bgr.rows
                                          ? camera_
                                          : camera::CameraModel(camera_.intrinsics().resized(bgr.cols, bgr.rows));
@@ -147,6 +146,9 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
   std::vector<Detection> out;
   if (stats) stats->clear();
   for (const auto& m : models_) {
+    ModelStats ms;
+    ms.cls = m.info.cls;
+    const auto t0 = std::chrono::steady_clock::now();
     ScanOptions so = o.scan;
     so.min_neighbors = 0;  // every accepted window; they are grouped below
     so.outside = m.info.outside;
@@ -161,12 +163,12 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
         return prior->window_rows(window_px, window_px / (1 + margin), tol, static_cast<int>(std::lround(outside * window_px)));
       };
     }
-    ModelStats ms;
-    ms.cls = m.info.cls;
-    const auto t0 = std::chrono::steady_clock::now();
-    auto [it, fresh] = channels.try_emplace(m.info.channel);
-    if (fresh) it->second = channel_of(bgr, m.info.channel, &ycc);
-    const auto windows = scan(m.cascade, it->second, so, &ms.scan);
+    const auto t_prior = std::chrono::steady_clock::now();
+    const cv::Mat& channel = channels.get(m.info.channel);
+    const auto t_channel = std::chrono::steady_clock::now();
+    ms.prior_ms = std::chrono::duration<double, std::milli>(t_prior - t0).count();
+    ms.channel_ms = std::chrono::duration<double, std::milli>(t_channel - t_prior).count();
+    const auto windows = scan(m.cascade, channel, so, &ms.scan);
     const auto t1 = std::chrono::steady_clock::now();
     // Neighbouring windows are grouped first and the SVM looks once at each
     // group (its mean window): a ball draws tens of neighbouring windows,
@@ -194,9 +196,9 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       d.box = object_box(kept[i], m.info.margin) & image;
       if (d.box.empty()) continue;
       if (m.info.refine == Refine::kBlob || m.info.refine == Refine::kDarkBlob) {
-        if (const auto r = refine_blob(it->second, kept[i], d.box, m.info.refine == Refine::kDarkBlob)) d.box = *r;
+        if (const auto r = refine_blob(channel, kept[i], d.box, m.info.refine == Refine::kDarkBlob)) d.box = *r;
       } else if (m.info.refine == Refine::kColour) {
-        const auto r = refine_colour(it->second, kept[i]);
+        const auto r = refine_colour(channel, kept[i]);
         if (!r) continue;  // not of a colour: a false alarm
         d.box = *r;
       }

@@ -76,6 +76,9 @@ struct ModelStats {
   long cascade_accepted = 0;  // groups of overlapping accepted windows
   long svm_rejected = 0;      // of those groups
   double cascade_ms = 0, svm_ms = 0;
+  // Of cascade_ms: building the ground prior (0 when cached) and
+  // converting the frame to the model's channel (0 when another model did).
+  double prior_ms = 0, channel_ms = 0;
 };
 
 struct DetectOptions {

@@ -1,6 +1,7 @@
 #include "vision/haar/detector.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -20,8 +21,10 @@ void scan_band(const Cascade& c, const cv::Mat& band, double s, cv::Point origin
   // frame: allocating them afresh for every band cost a tenth of the scan
   // in page faults.
   thread_local IntegralImage ii;
+  const auto t0 = std::chrono::steady_clock::now();
   ii.assign(band);
   const CompiledCascade compiled(c, ii);
+  const auto t1 = std::chrono::steady_clock::now();
   const int step = s > 2.0 ? 1 : 2;
   const cv::Size win(static_cast<int>(std::lround(c.window.width * s)), static_cast<int>(std::lround(c.window.height * s)));
   y0 = std::max(y0, 0);
@@ -77,6 +80,11 @@ void scan_band(const Cascade& c, const cv::Mat& band, double s, cv::Point origin
       }
     }
   }
+  if (stats) {
+    stats->band_pixels += static_cast<long>(band.total());
+    stats->integral_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    stats->windows_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+  }
 }
 
 }  // namespace
@@ -109,6 +117,7 @@ std::vector<cv::Rect> scan(const Cascade& c, const cv::Mat& gray, const ScanOpti
       bands = {{-py, gray.rows + py - win.height}};
     }
     for (const auto& [top, last] : bands) {
+      const auto resize_start = std::chrono::steady_clock::now();
       // The original rows this band's windows cover (a pixel more each side
       // for the interpolation), padded where they pass the image.
       const int a = std::max(-py, top - 1);
@@ -130,6 +139,7 @@ std::vector<cv::Rect> scan(const Cascade& c, const cv::Mat& gray, const ScanOpti
       } else {
         cv::resize(gray.rowRange(rows), scaled, {sz.width, band_rows}, 0, 0, cv::INTER_LINEAR);
       }
+      if (stats) stats->resize_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - resize_start).count();
       scan_band(c, scaled, s, origin, static_cast<int>(std::floor((top - a) / s)),
                 static_cast<int>(std::ceil((last - a) / s)), gray.size(), o.outside > 0, hits, stats);
     }

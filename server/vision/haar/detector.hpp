@@ -37,6 +37,10 @@ struct ScanStats {
   long windows = 0;
   long flat = 0;
   std::vector<long> rejected_at;  // per stage
+  long band_pixels = 0;           // resized band pixels scanned (all scales)
+  // Where the time went (ms): resizing and padding the bands, building
+  // their integral tables, testing the windows.
+  double resize_ms = 0, integral_ms = 0, windows_ms = 0;
 };
 
 std::vector<cv::Rect> scan(const Cascade& cascade, const cv::Mat& gray, const ScanOptions& options,
