@@ -100,6 +100,26 @@ TEST(RefineColour, AWindowWithoutAStrongColourIsDropped) {
   EXPECT_EQ(parse_refine("colour"), Refine::kColour);
 }
 
+// The manifest keys of this file's features: read, defaulted, refused.
+TEST(ModelManifest, RefinementOnePerTeamAndSizeSpreadAreReadOrRefusedByName) {
+  const ModelInfo m = parse_model_info("class: goal\nrefine: colour\none_per_team: true\nsize_spread: 0.18\n", "g.yaml");
+  EXPECT_EQ(m.refine, Refine::kColour);
+  EXPECT_TRUE(m.one_per_team);
+  EXPECT_DOUBLE_EQ(m.size_spread, 0.18);
+  const ModelInfo d = parse_model_info("class: ball\n", "b.yaml");
+  EXPECT_EQ(d.refine, Refine::kNone);
+  EXPECT_FALSE(d.one_per_team);
+  EXPECT_DOUBLE_EQ(d.size_spread, 0);
+  for (const char* bad : {"class: goal\nrefine: sharpen\n", "class: goal\none_per_team: maybe\n", "class: goal\nsize_spread: 3\n"}) {
+    try {
+      parse_model_info(bad, "bad.yaml");
+      ADD_FAILURE() << bad;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(MergePerTeam, OneDetectionPerTeamTheUnionOfItsParts) {
   std::vector<Detection> d(4);
   d[0].cls = "ball";  // another model's, before `first`: untouched
