@@ -273,6 +273,15 @@ int main(int argc, char** argv) {
     teams.erase("");
     if (command != "cascade") {
       auto cw = cascade_windows(c, set, ts);
+      // Too few false alarms to learn the boundary from: the cascade less its
+      // last stages adds the windows it nearly accepted.
+      vision::Cascade shorter = c;
+      while (cw.false_alarms.size() < ts.svm_negatives && shorter.stages.size() > c.stages.size() / 2 + 1) {
+        shorter.stages.pop_back();
+        std::fprintf(stderr, "svm: %zu false alarms; again with the first %zu stages\n", cw.false_alarms.size(),
+                     shorter.stages.size());
+        cw.false_alarms = cascade_windows(shorter, set, ts).false_alarms;
+      }
       const auto& negatives = cw.false_alarms;
       if (negatives.empty()) throw std::runtime_error("the cascade has no false alarms in the training images to train an SVM on");
       // Positives: the cascade's own windows on objects, and the object crops
