@@ -183,6 +183,38 @@ TEST(Render, SameSeedSameImageAndLabels) {
   EXPECT_EQ(w2.robots.size(), w.robots.size());
 }
 
+// --goal-views: the camera of such a world looks at a goal's mouth (within
+// 15 degrees), and most of them show the goal; without it, few do.
+TEST(Render, GoalViewsFaceTheCameraToAGoal) {
+  const Renderer r({}, {}, FieldSpec{});
+  RandomWorldOptions facing;
+  facing.goal_view_probability = 1;
+  int goals_facing = 0, goals_random = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const World w = random_world(seed, facing);
+    const double L = w.field.length_cm / 2;
+    const double view = w.self.pose.heading_deg + w.self.pan_deg;
+    double off = 180;
+    for (double gx : {-L, L}) {
+      const double to = std::atan2(-w.self.pose.y_cm, gx - w.self.pose.x_cm) * 180 / M_PI;
+      off = std::min(off, std::abs(std::remainder(view - to, 360.0)));
+    }
+    EXPECT_LE(off, 15.0 + 1e-9) << "seed " << seed;
+    RenderOptions o;
+    o.threads = 1;
+    const auto shows_goal = [&](const World& world) {
+      for (const auto& t : r.render(world, o, seed).objects) {
+        if (t.kind == Kind::kGoal && t.visible_fraction >= 0.5) return true;
+      }
+      return false;
+    };
+    goals_facing += shows_goal(w);
+    goals_random += shows_goal(random_world(seed));
+  }
+  EXPECT_GE(goals_facing, 14);
+  EXPECT_GT(goals_facing, 2 * goals_random);
+}
+
 TEST(Render, IlluminationSetsBrightnessNoiseAndColourBalance) {
   const Renderer r({}, {}, FieldSpec{});
   const World w = demo_world();
