@@ -1,6 +1,8 @@
 #include "vision/detector/box_refine.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -11,6 +13,12 @@ namespace {
 // Cr is 60..90 above the carpet; a white line 20).
 constexpr double kMinContrast = 30;
 constexpr double kMinChroma = 30;  // off neutral (128), for refine_colour: see the header
+
+// Connected component i's box, from cv::connectedComponentsWithStats.
+cv::Rect component_box(const cv::Mat& stats, int i) {
+  return {stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),
+          stats.at<int>(i, cv::CC_STAT_HEIGHT)};
+}
 
 }  // namespace
 
@@ -38,17 +46,14 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
   if (best == 0) {  // the centre is background: the largest bright region over the box
     int area = 0;
     for (int i = 1; i < n; ++i) {
-      const cv::Rect r(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),
-                       stats.at<int>(i, cv::CC_STAT_HEIGHT));
-      if ((r & box_in_roi).area() > 0 && stats.at<int>(i, cv::CC_STAT_AREA) > area) {
+      if ((component_box(stats, i) & box_in_roi).area() > 0 && stats.at<int>(i, cv::CC_STAT_AREA) > area) {
         area = stats.at<int>(i, cv::CC_STAT_AREA);
         best = i;
       }
     }
   }
   if (best == 0) return std::nullopt;
-  const cv::Rect r(roi.x + stats.at<int>(best, cv::CC_STAT_LEFT), roi.y + stats.at<int>(best, cv::CC_STAT_TOP),
-                   stats.at<int>(best, cv::CC_STAT_WIDTH), stats.at<int>(best, cv::CC_STAT_HEIGHT));
+  const cv::Rect r = component_box(stats, best) + roi.tl();
   const double inter = (r & box).area();
   if (inter < 0.3 * (r.area() + box.area() - inter)) return std::nullopt;
   return r;
@@ -72,8 +77,7 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
   cv::Rect box;
   for (int i = 1; i < n; ++i) {
     if (stats.at<int>(i, cv::CC_STAT_AREA) * 5 < largest) continue;  // specks
-    box |= cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),
-                    stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    box |= component_box(stats, i);
   }
   if (box.empty()) return std::nullopt;
   box += roi.tl();
@@ -96,8 +100,8 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
   }
   for (int i = 1; i < m; ++i) {
     if (!touches[static_cast<std::size_t>(i)]) continue;
-    const cv::Rect grown(stats.at<int>(i, cv::CC_STAT_LEFT) * kShrink, stats.at<int>(i, cv::CC_STAT_TOP) * kShrink,
-                         stats.at<int>(i, cv::CC_STAT_WIDTH) * kShrink, stats.at<int>(i, cv::CC_STAT_HEIGHT) * kShrink);
+    const cv::Rect part = component_box(stats, i);
+    const cv::Rect grown(part.x * kShrink, part.y * kShrink, part.width * kShrink, part.height * kShrink);
     box |= grown & cv::Rect({0, 0}, chroma.size());
   }
   return box;
