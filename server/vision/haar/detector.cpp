@@ -168,7 +168,6 @@ std::vector<cv::Rect> group_windows(const std::vector<cv::Rect>& windows, int mi
     ++count[g];
   }
   std::vector<cv::Rect> out;
-  if (counts) counts->clear();
   for (std::size_t g = 0; g < sum.size(); ++g) {
     if (count[g] < min_count) continue;
     if (counts) counts->push_back(count[g]);

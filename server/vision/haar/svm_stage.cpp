@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
@@ -48,22 +49,18 @@ SvmStage::Report SvmStage::train(const std::vector<cv::Mat>& pos, const std::vec
   if (pos.size() < 5 || neg.size() < 5) throw std::invalid_argument("SvmStage::train needs five positive and five negative windows or more");
   // Every fifth window is held out to set the threshold.
   cv::Mat x, y, held_pos, held_neg;
-  for (std::size_t i = 0; i < pos.size(); ++i) {
-    if (i % 5 == 4) {
-      held_pos.push_back(features(pos[i]));
-    } else {
-      x.push_back(features(pos[i]));
-      y.push_back(1);
+  const auto split = [&](const std::vector<cv::Mat>& windows, int label, cv::Mat& held) {
+    for (std::size_t i = 0; i < windows.size(); ++i) {
+      if (i % 5 == 4) {
+        held.push_back(features(windows[i]));
+      } else {
+        x.push_back(features(windows[i]));
+        y.push_back(label);
+      }
     }
-  }
-  for (std::size_t i = 0; i < neg.size(); ++i) {
-    if (i % 5 == 4) {
-      held_neg.push_back(features(neg[i]));
-    } else {
-      x.push_back(features(neg[i]));
-      y.push_back(-1);
-    }
-  }
+  };
+  split(pos, 1, held_pos);
+  split(neg, -1, held_neg);
   svm_ = cv::ml::SVM::create();
   svm_->setType(cv::ml::SVM::C_SVC);
   svm_->setKernel(cv::ml::SVM::RBF);
@@ -156,19 +153,23 @@ void SvmStage::load(const std::string& path) {
     if (!n.isSeq() || n.size() != 2) throw std::runtime_error(path + ": percept_feature_window must be [width, height]");
     window = {static_cast<int>(n[0]), static_cast<int>(n[1])};
   }
+  // Built aside and kept only when the whole file is right: a failed load
+  // leaves this stage as it was.
+  std::optional<SvmStage> next;
   try {
-    *this = SvmStage(window);
+    next.emplace(window);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
-  if (!svm->isTrained() || svm->getVarCount() != features(cv::Mat(window, CV_8UC3, cv::Scalar::all(0))).cols) {
+  if (!svm->isTrained() || svm->getVarCount() != next->features(cv::Mat(window, CV_8UC3, cv::Scalar::all(0))).cols) {
     throw std::runtime_error(path + ": not an SVM stage for these window features");
   }
-  svm_ = svm;
-  if (svm_->getKernelType() != cv::ml::SVM::RBF) throw std::runtime_error(path + ": not an RBF SVM");
-  keep_decision_function();
-  sign_ = fs["percept_decision_sign"].empty() ? 1.0 : static_cast<double>(fs["percept_decision_sign"]);
-  threshold_ = fs["percept_threshold"].empty() ? 0.0 : static_cast<double>(fs["percept_threshold"]);
+  if (svm->getKernelType() != cv::ml::SVM::RBF) throw std::runtime_error(path + ": not an RBF SVM");
+  next->svm_ = svm;
+  next->keep_decision_function();
+  next->sign_ = fs["percept_decision_sign"].empty() ? 1.0 : static_cast<double>(fs["percept_decision_sign"]);
+  next->threshold_ = fs["percept_threshold"].empty() ? 0.0 : static_cast<double>(fs["percept_threshold"]);
+  *this = std::move(*next);
 }
 
 }  // namespace percept::vision
