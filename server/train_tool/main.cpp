@@ -222,10 +222,10 @@ int main(int argc, char** argv) {
     g.head = ts.head;
     const train::TrainingSet set = train::gather(dataset, g);
     if (set.positives.empty()) throw std::runtime_error(dataset + ": no usable '" + cls + "' objects");
+    std::set<std::string> teams(set.teams.begin(), set.teams.end());  // of the objects that have one
+    teams.erase("");
     if (command == "team") {
-      std::set<std::string> named(set.teams.begin(), set.teams.end());
-      named.erase("");
-      if (named.size() < 2) {
+      if (teams.size() < 2) {
         throw std::runtime_error(dataset + ": the '" + cls + "' objects have fewer than two teams");
       }
       fs::create_directories(out);
@@ -269,8 +269,6 @@ int main(int argc, char** argv) {
     if (command != "svm") vision::write_cascade_xml(c, (fs::path(out) / "cascade.xml").string());
     std::size_t svm_negatives = 0;
     vision::SvmStage::Report sr;
-    std::set<std::string> teams(set.teams.begin(), set.teams.end());
-    teams.erase("");
     if (command != "cascade") {
       auto cw = cascade_windows(c, set, ts);
       // Too few false alarms to learn the boundary from: the cascade less its
