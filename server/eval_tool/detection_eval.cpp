@@ -93,14 +93,19 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
   }
 }
 
+std::array<ErrorBoxes, 3> errors_of(const Tally& t) {
+  return {{{"miss", &t.missed}, {"false_alarm", &t.false_alarm_boxes}, {"wrong_team", &t.wrong_team}}};
+}
+
 void draw_errors(cv::Mat& image, const Tally& t, const std::vector<vision::Detection>& dets, const std::string& cls) {
   for (const auto& d : dets) {
     if (d.cls == cls) cv::rectangle(image, d.box, cv::Scalar(255, 255, 255), 1);
   }
-  const std::pair<const std::vector<cv::Rect>*, cv::Scalar> errors[] = {
-      {&t.missed, {0, 0, 255}}, {&t.false_alarm_boxes, {255, 0, 255}}, {&t.wrong_team, {0, 255, 255}}};
-  for (const auto& [boxes, colour] : errors) {
-    for (const auto& b : *boxes) {
+  const cv::Scalar colours[] = {{0, 0, 255}, {255, 0, 255}, {0, 255, 255}};  // per errors_of kind: red, magenta, yellow
+  const auto errors = errors_of(t);
+  for (std::size_t e = 0; e < errors.size(); ++e) {
+    const cv::Scalar& colour = colours[e];
+    for (const auto& b : *errors[e].boxes) {
       cv::rectangle(image, b, colour, 3);
       cv::putText(image, cls, {b.x + 3, std::max(12, b.y + 14)}, cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1);
     }

@@ -16,6 +16,7 @@
 // equals the recall. A robot cut by the image's top edge may show no marker
 // at all, so it is also given over the robots whose box top is in view.
 
+#include <array>
 #include <map>
 #include <string>
 #include <utility>
@@ -44,6 +45,13 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
            const std::vector<vision::Detection>& detections, const vision::ModelStats& stats, Tally& t);
 
 double iou(const cv::Rect& a, const cv::Rect& b);
+
+// The last image's errors, by kind: "miss", "false_alarm", "wrong_team".
+struct ErrorBoxes {
+  const char* kind;
+  const std::vector<cv::Rect>* boxes;
+};
+std::array<ErrorBoxes, 3> errors_of(const Tally& t);
 
 // Draws the last image's errors of model `cls` from `t` onto `image` (red:
 // missed, magenta: false alarm, yellow: wrong team), over a thin white box

@@ -180,13 +180,13 @@ int main(int argc, char** argv) {
           eval::score(info, img.objects, dets, stats[m], tally[{label, info.cls, lux}]);
           eval::Tally& all = tally[{label, info.cls, "all"}];
           eval::score(info, img.objects, dets, stats[m], all);
-          any_error = any_error || (svm && (!all.missed.empty() || !all.false_alarm_boxes.empty() || !all.wrong_team.empty()));
+          for (const auto& e : eval::errors_of(all)) any_error = any_error || (svm && !e.boxes->empty());
           if (!draw.empty() && svm) eval::draw_errors(drawn, all, dets, info.cls);
           if (miss_csv.is_open() && svm) {
-            for (const auto* list : {&all.missed, &all.false_alarm_boxes, &all.wrong_team}) {
-              for (const auto& b : *list) {
-                miss_csv << img.image_path << "," << info.cls << "," << lux << "," << (list == &all.missed ? "miss" : list == &all.wrong_team ? "wrong_team" : "false_alarm")
-                         << "," << b.x << "," << b.y << "," << b.width << "," << b.height << "\n";
+            for (const auto& e : eval::errors_of(all)) {
+              for (const auto& b : *e.boxes) {
+                miss_csv << img.image_path << "," << info.cls << "," << lux << "," << e.kind << "," << b.x << "," << b.y << ","
+                         << b.width << "," << b.height << "\n";
               }
             }
           }
