@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "settings/choice.hpp"
 #include "vision/haar/model_file.hpp"
 
 namespace percept::vision {
@@ -19,11 +20,9 @@ std::string colour_class_name(ColourClass c) {
 }
 
 SvmKernel parse_kernel(const std::string& n) {
-  if (n == "linear") return SvmKernel::kLinear;
-  if (n == "rbf") return SvmKernel::kRbf;
-  if (n == "sigmoid") return SvmKernel::kSigmoid;
-  if (n == "poly3") return SvmKernel::kPoly3;
-  throw std::invalid_argument("unknown SVM kernel '" + n + "' (linear | rbf | sigmoid | poly3)");
+  return settings::parse_choice<SvmKernel>(
+      n, {{"linear", SvmKernel::kLinear}, {"rbf", SvmKernel::kRbf}, {"sigmoid", SvmKernel::kSigmoid}, {"poly3", SvmKernel::kPoly3}},
+      "SVM kernel");
 }
 
 std::string kernel_name(SvmKernel k) {

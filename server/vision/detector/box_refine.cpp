@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "settings/choice.hpp"
+
 namespace percept::vision {
 namespace {
 
@@ -23,11 +25,9 @@ cv::Rect component_box(const cv::Mat& stats, int i) {
 }  // namespace
 
 Refine parse_refine(const std::string& name) {
-  if (name == "none") return Refine::kNone;
-  if (name == "blob") return Refine::kBlob;
-  if (name == "dark_blob") return Refine::kDarkBlob;
-  if (name == "colour") return Refine::kColour;
-  throw std::invalid_argument("unknown box refinement '" + name + "' (none | blob | dark_blob | colour)");
+  return settings::parse_choice<Refine>(
+      name, {{"none", Refine::kNone}, {"blob", Refine::kBlob}, {"dark_blob", Refine::kDarkBlob}, {"colour", Refine::kColour}},
+      "box refinement");
 }
 
 std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box, bool dark) {

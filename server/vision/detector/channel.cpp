@@ -1,17 +1,15 @@
 #include "vision/detector/channel.hpp"
 
-#include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
+
+#include "settings/choice.hpp"
 
 namespace percept::vision {
 
 Channel parse_channel(const std::string& n) {
-  if (n == "grey") return Channel::kGrey;
-  if (n == "y") return Channel::kY;
-  if (n == "cr") return Channel::kCr;
-  if (n == "cb") return Channel::kCb;
-  throw std::invalid_argument("unknown channel '" + n + "' (grey | y | cr | cb)");
+  return settings::parse_choice<Channel>(
+      n, {{"grey", Channel::kGrey}, {"y", Channel::kY}, {"cr", Channel::kCr}, {"cb", Channel::kCb}}, "channel");
 }
 
 cv::Mat channel_of(const cv::Mat& bgr, Channel c) {

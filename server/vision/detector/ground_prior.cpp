@@ -5,13 +5,12 @@
 #include <stdexcept>
 
 #include "camera/head_geometry.hpp"
+#include "settings/choice.hpp"
 
 namespace percept::vision {
 
 Shape parse_shape(const std::string& n) {
-  if (n == "box") return Shape::kBox;
-  if (n == "sphere") return Shape::kSphere;
-  throw std::invalid_argument("unknown shape '" + n + "' (box | sphere)");
+  return settings::parse_choice<Shape>(n, {{"box", Shape::kBox}, {"sphere", Shape::kSphere}}, "shape");
 }
 
 namespace {
