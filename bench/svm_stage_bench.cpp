@@ -41,30 +41,39 @@ std::vector<cv::Mat> crops(cv::Size feature_window) {
   return out;
 }
 
-void features(benchmark::State& state, const std::string& model) {
-  vision::SvmStage svm;
-  svm.load((std::filesystem::path(models_dir) / model / "svm.yml.gz").string());
-  const auto windows = crops(svm.window());
+std::string model_file(const std::string& model, const char* file) {
+  return (std::filesystem::path(models_dir) / model / file).string();
+}
+
+// Times `look` on the windows, one after another.
+template <typename Look>
+void over_windows(benchmark::State& state, const std::vector<cv::Mat>& windows, Look look) {
   std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(svm.features(windows[i++ % windows.size()]));
+  for (auto _ : state) benchmark::DoNotOptimize(look(windows[i++ % windows.size()]));
+}
+
+vision::SvmStage svm_of(const std::string& model) {
+  vision::SvmStage svm;
+  svm.load(model_file(model, "svm.yml.gz"));
+  return svm;
+}
+
+void features(benchmark::State& state, const std::string& model) {
+  const vision::SvmStage svm = svm_of(model);
+  over_windows(state, crops(svm.window()), [&](const cv::Mat& w) { return svm.features(w); });
   state.SetLabel(std::to_string(svm.window().width) + "x" + std::to_string(svm.window().height));
 }
 
 void decision(benchmark::State& state, const std::string& model) {
-  vision::SvmStage svm;
-  svm.load((std::filesystem::path(models_dir) / model / "svm.yml.gz").string());
-  const auto windows = crops(svm.window());
-  std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(svm.decision(windows[i++ % windows.size()]));
+  const vision::SvmStage svm = svm_of(model);
+  over_windows(state, crops(svm.window()), [&](const cv::Mat& w) { return svm.decision(w); });
   state.SetLabel(std::to_string(svm.support_vectors()) + " support vectors");
 }
 
 void team(benchmark::State& state, const std::string& model) {
   vision::TeamClassifier t;
-  t.load((std::filesystem::path(models_dir) / model / "team.yml.gz").string());
-  const auto windows = crops({40, 40});
-  std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(t.classify(windows[i++ % windows.size()]));
+  t.load(model_file(model, "team.yml.gz"));
+  over_windows(state, crops({40, 40}), [&](const cv::Mat& w) { return t.classify(w); });
 }
 
 }  // namespace
@@ -77,10 +86,10 @@ int main(int argc, char** argv) {
     argc -= 2;
   }
   for (const std::string m : {"ball", "robot", "goal"}) {
-    if (!std::filesystem::exists(std::filesystem::path(models_dir) / m / "svm.yml.gz")) continue;
+    if (!std::filesystem::exists(model_file(m, "svm.yml.gz"))) continue;
     benchmark::RegisterBenchmark(("SvmFeatures/" + m).c_str(), features, m);
     benchmark::RegisterBenchmark(("SvmDecision/" + m).c_str(), decision, m);
-    if (std::filesystem::exists(std::filesystem::path(models_dir) / m / "team.yml.gz")) {
+    if (std::filesystem::exists(model_file(m, "team.yml.gz"))) {
       benchmark::RegisterBenchmark(("TeamClassify/" + m).c_str(), team, m);
     }
   }
