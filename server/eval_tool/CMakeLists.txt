@@ -1,4 +1,9 @@
-# percept-eval: accuracy of detection models on labelled datasets.
-add_executable(percept-eval main.cpp detection_eval.cpp colour_eval.cpp)
-target_link_libraries(percept-eval PRIVATE percept_detector percept_colour percept_dataset percept_camera percept_cli percept_warnings)
+# percept-eval: accuracy of detection models on labelled datasets. The
+# scoring rule is a library of its own so the unit tests check it.
+add_library(percept_eval_scoring STATIC detection_eval.cpp)
+target_include_directories(percept_eval_scoring PUBLIC ${PROJECT_SOURCE_DIR}/server)
+target_link_libraries(percept_eval_scoring PUBLIC percept_detector percept_dataset PRIVATE percept_warnings)
+
+add_executable(percept-eval main.cpp colour_eval.cpp)
+target_link_libraries(percept-eval PRIVATE percept_eval_scoring percept_detector percept_colour percept_dataset percept_camera percept_cli percept_warnings)
 install(TARGETS percept-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

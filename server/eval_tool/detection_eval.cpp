@@ -73,8 +73,8 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
   for (std::size_t k = 0; k < gt.size(); ++k) {
     if (gt[k]->difficult) continue;
     ++t.must;
-    const bool top_in_view = gt[k]->box.y > 0;
-    t.must_top_in_view += top_in_view;
+    const bool seen = gt[k]->team.empty() || vision::team_visible(*gt[k]);
+    t.must_marker_seen += seen;
     auto& bucket = t.by_height[height_bucket(gt[k]->box.height)];
     ++bucket.first;
     if (match[k] < 0) {
@@ -84,9 +84,10 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
     ++t.found;
     ++bucket.second;
     const auto& det = dets[static_cast<std::size_t>(match[k])];
-    if (gt[k]->team.empty() || det.team == gt[k]->team) {
+    t.team_unknown += !gt[k]->team.empty() && det.team.empty();
+    if (gt[k]->team.empty() || det.team == gt[k]->team || (!seen && det.team.empty())) {
       ++t.classified;
-      t.classified_top_in_view += top_in_view;
+      t.classified_marker_seen += seen;
     } else {
       t.wrong_team.push_back(gt[k]->box);
     }

@@ -11,10 +11,15 @@
 //
 // Classification rate (the paper's Tables 4 and 6, "objects classified
 // correctly"): the share of the objects that must be found which are
-// detected with the right class, and, for robots, the right team colour
-// (teammate or opponent follows from the colour). For ball and goal it
-// equals the recall. A robot cut by the image's top edge may show no marker
-// at all, so it is also given over the robots whose box top is in view.
+// detected with the right class. For ball and goal it equals the recall.
+// For robots the class includes the team colour (teammate or opponent
+// follows from it), which can only be told where the marker shows: a robot
+// whose marker is in view (vision::team_visible) needs its own team; one
+// whose marker is out of view (cut by the image's top edge, or seen from
+// below its top) is right reported as "team unknown", or with its own team,
+// and wrong with the other. So a wrong team is always an error, and
+// "unknown" only where nobody could tell. The rate is also given over the
+// robots whose marker is in view alone.
 
 #include <array>
 #include <map>
@@ -29,8 +34,9 @@ namespace percept::eval {
 
 struct Tally {
   long images = 0, must = 0, found = 0, classified = 0, false_alarms = 0;
-  // Robots whose box top is inside the image (the marker can be seen).
-  long must_top_in_view = 0, classified_top_in_view = 0;
+  // Objects whose team can be told (vision::team_visible; every object
+  // without a team), and robots reported with their team unknown.
+  long must_marker_seen = 0, classified_marker_seen = 0, team_unknown = 0;
   std::map<int, std::pair<long, long>> by_height;  // height bucket (px, lower edge) -> (must, found)
   double cascade_ms = 0, svm_ms = 0;
   double prior_ms = 0, channel_ms = 0, resize_ms = 0, integral_ms = 0, windows_ms = 0;  // of cascade_ms

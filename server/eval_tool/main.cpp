@@ -44,20 +44,21 @@ double ratio(long a, long b) { return b ? static_cast<double>(a) / static_cast<d
 
 void print(const std::map<Row, eval::Tally>& tally, std::ostream& js) {
   std::printf("%-12s %-7s %6s %6s %6s %8s %9s %9s %9s %8s %10s %8s\n", "stages", "model", "lux", "images", "must", "recall",
-              "classif.", "top seen", "precision", "fp/frame", "cascade ms", "svm ms");
+              "classif.", "mark seen", "precision", "fp/frame", "cascade ms", "svm ms");
   bool first = true;
   for (const auto& [key, t] : tally) {
     const double recall = ratio(t.found, t.must), cls = ratio(t.classified, t.must);
-    const double cls_top = ratio(t.classified_top_in_view, t.must_top_in_view);
+    const double cls_seen = ratio(t.classified_marker_seen, t.must_marker_seen);
     const double precision = t.found + t.false_alarms ? ratio(t.found, t.found + t.false_alarms) : 1.0;
     const double fpf = ratio(t.false_alarms, t.images);
     const double n = static_cast<double>(std::max<long>(1, t.images));
     std::printf("%-12s %-7s %6s %6ld %6ld %7.2f%% %8.2f%% %8.2f%% %8.2f%% %8.3f %10.2f %8.2f\n", key.label.c_str(),
-                key.model.c_str(), key.lux.c_str(), t.images, t.must, 100 * recall, 100 * cls, 100 * cls_top, 100 * precision,
+                key.model.c_str(), key.lux.c_str(), t.images, t.must, 100 * recall, 100 * cls, 100 * cls_seen, 100 * precision,
                 fpf, t.cascade_ms / n, t.svm_ms / n);
     js << (first ? "" : ",\n  ") << "{\"stages\": \"" << key.label << "\", \"model\": \"" << key.model << "\", \"lux\": \""
        << key.lux << "\", \"images\": " << t.images << ", \"must_find\": " << t.must << ", \"recall\": " << recall
-       << ", \"classification_rate\": " << cls << ", \"classification_rate_top_in_view\": " << cls_top
+       << ", \"classification_rate\": " << cls << ", \"classification_rate_marker_seen\": " << cls_seen
+       << ", \"team_unknown\": " << t.team_unknown
        << ", \"precision\": " << precision
        << ", \"false_positives_per_frame\": " << fpf << ", \"cascade_ms_per_frame\": " << t.cascade_ms / n
        << ", \"svm_ms_per_frame\": " << t.svm_ms / n << ", \"windows_per_frame\": " << static_cast<double>(t.windows) / n
@@ -77,6 +78,10 @@ void print_details(const std::map<Row, eval::Tally>& tally) {
     if (key.lux != "all") continue;
     std::printf("%s %s: found/must by box height:", key.label.c_str(), key.model.c_str());
     for (const auto& [edge, mf] : t.by_height) std::printf("  >=%d px %ld/%ld", edge, mf.second, mf.first);
+    if (t.must_marker_seen < t.must || t.team_unknown > 0) {
+      std::printf("\n  team: %ld of %ld with the marker out of view; %ld found reported as team unknown", t.must - t.must_marker_seen,
+                  t.must, t.team_unknown);
+    }
     const double n = static_cast<double>(std::max<long>(1, t.images));
     std::printf("\n  per frame: %.0f windows, rejected by stage:", static_cast<double>(t.windows) / n);
     for (long r : t.rejected_at) std::printf(" %.0f", static_cast<double>(r) / n);

@@ -56,6 +56,8 @@ v1::Frame VisionStage::process(const capture::CameraFrame& f, std::optional<std:
     auto* o = out.add_objects();
     if (d.cls == "ball") {
       o->set_kind(v1::BALL);
+    } else if (d.cls == "robot" && d.team.empty()) {
+      o->set_kind(v1::OBSTACLE);  // a robot whose marker is out of view: a team would be a guess
     } else if (d.cls == "robot") {
       o->set_kind(d.team == config_.team ? v1::TEAMMATE : v1::OPPONENT);
     } else if (d.cls == "goal") {

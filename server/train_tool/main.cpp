@@ -11,6 +11,7 @@
 // the model, and what data, which seed, which settings, per-stage
 // statistics, training time).
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,6 +28,7 @@
 #include "settings/list.hpp"
 #include "train_tool/training_set.hpp"
 #include "version/version.hpp"
+#include "vision/dataset/voc.hpp"
 #include "vision/detector/team_classifier.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 #include "vision/haar/cascade_xml.hpp"
@@ -162,20 +164,26 @@ CascadeWindows cascade_windows(const vision::Cascade& c, const train::TrainingSe
   return out;
 }
 
-// The team classifier, on the object crops that have a team.
+// The team classifier, on the object crops that have a team: those whose
+// marker shows (vision::team_visible) as their team, those whose marker the
+// annotation counts as not in view at all as "no marker" (""), and neither
+// the few in between, whose marker shows in a pixel or two.
 void train_team(const train::TrainingSet& set, const TrainSettings& s, const std::string& out) {
   std::vector<cv::Mat> windows;
   std::vector<std::string> names;
   for (std::size_t i = 0; i < set.teams.size(); ++i) {
     if (set.teams[i].empty()) continue;
+    const int px = set.marker_px[i];
+    if (px > 0 && px < vision::kMinMarkerPixels) continue;
     windows.push_back(set.colour_positives[i]);
-    names.push_back(set.teams[i]);
+    names.push_back(px == 0 ? std::string() : set.teams[i]);
   }
   vision::TeamClassifier team(s.team_colour == "object" ? vision::TeamFeatures::kObject : vision::TeamFeatures::kMarker,
                               s.margin);
   team.train(windows, names);
   team.save((fs::path(out) / "team.yml.gz").string());
-  std::fprintf(stderr, "team: %zu objects of %zu teams\n", windows.size(), team.teams().size());
+  std::fprintf(stderr, "team: %zu objects of %zu teams, %zu with no marker in view\n", windows.size(), team.teams().size(),
+               static_cast<std::size_t>(std::count(names.begin(), names.end(), std::string())));
 }
 
 }  // namespace

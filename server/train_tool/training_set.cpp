@@ -67,8 +67,10 @@ TrainingSet gather(const std::string& dataset, const GatherOptions& o) {
       cv::flip(c, cf, 1);
       ts.colour_positives.push_back(c);
       ts.colour_positives.push_back(cf);
-      ts.teams.push_back(obj.team);
-      ts.teams.push_back(obj.team);
+      for (int copy = 0; copy < 2; ++copy) {
+        ts.teams.push_back(obj.team);
+        ts.marker_px.push_back(obj.marker_px);
+      }
     }
     ts.backgrounds.push_back(std::move(bg));
     ts.image_paths.push_back(img.image_path);

@@ -34,6 +34,7 @@ struct TrainingSet {
   std::vector<cv::Mat> positives;         // the channel, window-sized, and their mirror images
   std::vector<cv::Mat> colour_positives;  // colour crops, likewise
   std::vector<std::string> teams;         // per colour positive ("" without a team)
+  std::vector<int> marker_px;             // per colour positive: VocObject::marker_px (-1: not counted)
   std::vector<vision::Background> backgrounds;
   std::vector<std::string> image_paths;   // per background
   std::vector<double> sizes_cm;           // GroundPrior size per whole object with a known head pose

@@ -112,18 +112,20 @@ cv::Mat develop(cv::Mat& radiance, const Scene& scene, const RenderedFrame& fram
 }
 
 std::vector<ObjectTruth> ground_truth(const World& world, const Scene& scene, const camera::CameraModel& cam,
-                                      const Eigen::Isometry3d& w_T_c, const cv::Mat& ids) {
+                                      const Eigen::Isometry3d& w_T_c, const cv::Mat& ids, const cv::Mat& marker) {
   const int n = static_cast<int>(scene.objects.size());
   std::vector<ObjectTruth> t(static_cast<std::size_t>(n));
   std::vector<int> x0(n, ids.cols), y0(n, ids.rows), x1(n, -1), y1(n, -1);
   std::vector<double> sx(n, 0), sy(n, 0);
   for (int r = 0; r < ids.rows; ++r) {
     const auto* id = ids.ptr<std::int16_t>(r);
+    const auto* on_marker = marker.ptr<std::uint8_t>(r);
     for (int c = 0; c < ids.cols; ++c) {
       const int o = id[c];
       if (o < 0) continue;
       auto& ot = t[static_cast<std::size_t>(o)];
       ++ot.visible_pixels;
+      ot.marker_pixels += on_marker[c];
       x0[o] = std::min(x0[o], c);
       x1[o] = std::max(x1[o], c);
       y0[o] = std::min(y0[o], r);

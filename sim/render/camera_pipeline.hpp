@@ -26,6 +26,6 @@ cv::Mat develop(cv::Mat& radiance, const Scene& scene, const RenderedFrame& fram
                 std::uint64_t seed);
 
 std::vector<ObjectTruth> ground_truth(const World& world, const Scene& scene, const camera::CameraModel& cam,
-                                      const Eigen::Isometry3d& w_T_c, const cv::Mat& ids);
+                                      const Eigen::Isometry3d& w_T_c, const cv::Mat& ids, const cv::Mat& marker);
 
 }  // namespace percept::sim

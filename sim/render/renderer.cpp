@@ -133,7 +133,7 @@ Eigen::Isometry3d Renderer::camera_in_world(const World& world) const {
 }
 
 void Renderer::shade_rows(int r0, int r1, const World& world, const Scene& scene, const Eigen::Isometry3d& w_T_c,
-                          const RenderOptions& opt, cv::Mat& radiance, cv::Mat& ids) const {
+                          const RenderOptions& opt, cv::Mat& radiance, cv::Mat& ids, cv::Mat& marker) const {
   const int w = camera_.intrinsics().width_px;
   const Eigen::Matrix3f R = w_T_c.linear().cast<float>();
   const Eigen::Vector3d o = w_T_c.translation();
@@ -163,6 +163,7 @@ void Renderer::shade_rows(int r0, int r1, const World& world, const Scene& scene
     }
     auto* out = radiance.ptr<cv::Vec3f>(r);
     auto* id = ids.ptr<std::int16_t>(r);
+    auto* on_marker = marker.ptr<std::uint8_t>(r);
     const cv::Vec3f* ray = &rays_[static_cast<std::size_t>(r) * w];
     for (int c = 0; c < w; ++c) {
       const Eigen::Vector3f dc(ray[c][0], ray[c][1], ray[c][2]);
@@ -197,13 +198,17 @@ void Renderer::shade_rows(int r0, int r1, const World& world, const Scene& scene
       }
       cv::Vec3f col;
       id[c] = -1;
+      on_marker[c] = 0;
       if (body >= 0) {
         const Body& b = scene.bodies[static_cast<std::size_t>(body)];
         const Eigen::Vector3d p = o + best * d;
         col = bgr(b.colour);
         if (b.top_marker_radius > 0 && normal.z() > 0.9) {
           const auto& cyl = std::get<Cylinder>(b.shape);
-          if ((Eigen::Vector2d(p.x(), p.y()) - cyl.axis_xy).norm() < b.top_marker_radius) col = bgr(b.top_colour);
+          if ((Eigen::Vector2d(p.x(), p.y()) - cyl.axis_xy).norm() < b.top_marker_radius) {
+            col = bgr(b.top_colour);
+            on_marker[c] = 1;
+          }
         }
         const double diffuse = std::max(0.0, normal.dot(kToLight));
         col *= static_cast<float>((0.45 + 0.55 * diffuse) * light_at(p.x(), p.y(), opt.uneven_lighting));
@@ -250,16 +255,17 @@ RenderedFrame Renderer::render(const World& world, const RenderOptions& opt, std
   cv::Mat radiance(k.height_px, k.width_px, CV_32FC3);
   RenderedFrame out;
   out.ids.create(k.height_px, k.width_px, CV_16S);
+  out.marker.create(k.height_px, k.width_px, CV_8U);
   if (opt.threads > 1) {
     cv::parallel_for_(cv::Range(0, k.height_px), [&](const cv::Range& rows) {
-      shade_rows(rows.start, rows.end, world, scene, w_T_c, opt, radiance, out.ids);
+      shade_rows(rows.start, rows.end, world, scene, w_T_c, opt, radiance, out.ids, out.marker);
     }, opt.threads);
   } else {
-    shade_rows(0, k.height_px, world, scene, w_T_c, opt, radiance, out.ids);
+    shade_rows(0, k.height_px, world, scene, w_T_c, opt, radiance, out.ids, out.marker);
   }
   out.pan_deg = world.self.pan_deg;
   out.tilt_deg = world.self.tilt_deg;
-  out.objects = ground_truth(world, scene, camera_, w_T_c, out.ids);
+  out.objects = ground_truth(world, scene, camera_, w_T_c, out.ids, out.marker);
   out.ir_cm = ir_distances(world, scene, ir);
   out.image = develop(radiance, scene, out, camera_, w_T_c, vignette_, opt, seed);
   return out;

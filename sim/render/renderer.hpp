@@ -44,6 +44,7 @@ struct ObjectTruth {
   cv::Rect box;                  // visible pixels
   cv::Point2d centroid;          // of the visible pixels
   int visible_pixels = 0;
+  int marker_pixels = 0;         // robots: of those, the pixels that show the team marker on top
   double visible_fraction = 0;   // of the object's image, counting occlusion and the border
   double bearing_deg = 0;        // from our robot's mass centre, on the floor
   double range_cm = 0;
@@ -53,6 +54,7 @@ struct ObjectTruth {
 struct RenderedFrame {
   cv::Mat image;  // CV_8UC3, BGR
   cv::Mat ids;    // CV_16S, object index per pixel or -1
+  cv::Mat marker; // CV_8U, 1 where a robot's team marker shows, else 0
   std::vector<ObjectTruth> objects;  // every ground-truth object with at least one visible pixel
   double pan_deg = 0, tilt_deg = 0;
   std::array<double, 5> ir_cm{};
@@ -75,7 +77,7 @@ class Renderer {
 
  private:
   void shade_rows(int r0, int r1, const World& world, const Scene& scene, const Eigen::Isometry3d& w_T_c,
-                  const RenderOptions& opt, cv::Mat& radiance, cv::Mat& ids) const;
+                  const RenderOptions& opt, cv::Mat& radiance, cv::Mat& ids, cv::Mat& marker) const;
 
   camera::CameraModel camera_;
   camera::HeadGeometry head_;

@@ -30,6 +30,7 @@ std::string voc_xml(const std::string& folder, const std::string& filename, cons
     const std::string team = t.kind == Kind::kBall || t.kind == Kind::kObstacle ? "" : team_name(t.team);
     x << "  <object>\n    <name>" << kind_name(t.kind) << "</name>\n";
     if (!team.empty()) x << "    <team>" << team << "</team>\n";
+    if (t.kind == Kind::kTeammate || t.kind == Kind::kOpponent) x << "    <marker_px>" << t.marker_pixels << "</marker_px>\n";
     x << "    <pose>Unspecified</pose>\n    <truncated>" << (t.visible_fraction < 0.99 ? 1 : 0) << "</truncated>\n"
       << "    <difficult>" << (must_find(t) ? 0 : 1) << "</difficult>\n"
       << "    <bndbox><xmin>" << t.box.x + 1 << "</xmin><ymin>" << t.box.y + 1 << "</ymin><xmax>"
@@ -43,7 +44,7 @@ std::string voc_xml(const std::string& folder, const std::string& filename, cons
 std::string manifest_line(const std::string& image, double lux, std::uint64_t seed, const World& w,
                           const RenderedFrame& f) {
   std::ostringstream j;
-  char buf[256];
+  char buf[384];
   j << "{\"image\": \"" << image << "\", \"lux\": " << lux << ", \"seed\": " << seed;
   std::snprintf(buf, sizeof buf, ", \"robot\": {\"x_cm\": %.3f, \"y_cm\": %.3f, \"heading_deg\": %.3f}",
                 w.self.pose.x_cm, w.self.pose.y_cm, w.self.pose.heading_deg);
@@ -57,11 +58,11 @@ std::string manifest_line(const std::string& image, double lux, std::uint64_t se
     std::snprintf(buf, sizeof buf,
                   "%s{\"kind\": \"%s\", \"team\": \"%s\", \"id\": %d, \"box\": [%d, %d, %d, %d], "
                   "\"centroid_px\": [%.2f, %.2f], \"visible_fraction\": %.4f, \"bearing_deg\": %.4f, "
-                  "\"range_cm\": %.3f, \"must_find\": %s}",
+                  "\"range_cm\": %.3f, \"marker_px\": %d, \"must_find\": %s}",
                   first ? "" : ", ", kind_name(t.kind).c_str(),
                   t.kind == Kind::kBall || t.kind == Kind::kObstacle ? "none" : team_name(t.team).c_str(), t.id, t.box.x, t.box.y,
                   t.box.width, t.box.height, t.centroid.x, t.centroid.y, t.visible_fraction, t.bearing_deg,
-                  t.range_cm, must_find(t) ? "true" : "false");
+                  t.range_cm, t.marker_pixels, must_find(t) ? "true" : "false");
     j << buf;
     first = false;
   }

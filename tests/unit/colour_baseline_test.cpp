@@ -150,5 +150,46 @@ TEST(TeamClassifier, AMarkerSeenEdgeOnBeatsAGoalBesideTheRobot) {
   std::filesystem::remove(p);
 }
 
+// A robot whose top is out of view: the dark body alone.
+cv::Mat body_only(cv::RNG& rng) {
+  cv::Mat w(40, 40, CV_8UC3, cv::Scalar(60, 150, 60));
+  cv::rectangle(w, cv::Rect(6, 0, 28, 36), cv::Scalar(20, 20, 24), cv::FILLED);
+  cv::Mat noise(w.size(), CV_8UC3);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 20);
+  return w + noise;
+}
+
+TEST(TeamClassifier, SaysUnknownForARobotWithNoMarkerInView) {
+  cv::RNG rng(13);
+  std::vector<cv::Mat> windows;
+  std::vector<std::string> teams;
+  for (int i = 0; i < 30; ++i) {
+    windows.push_back(robot_window(rng, kYellowMarker));
+    teams.push_back("yellow");
+    windows.push_back(robot_window(rng, kBlueMarker));
+    teams.push_back("blue");
+    windows.push_back(body_only(rng));
+    teams.push_back("");
+  }
+  TeamClassifier t;
+  t.train(windows, teams);
+  EXPECT_TRUE(t.answers_unknown());
+  EXPECT_EQ(t.teams(), (std::vector<std::string>{"blue", "yellow"})) << "\"\" is not a team";
+  int right = 0;
+  for (int i = 0; i < 10; ++i) {
+    right += t.classify(robot_window(rng, kYellowMarker)) == "yellow";
+    right += t.classify(robot_window(rng, kBlueMarker)) == "blue";
+    right += t.classify(body_only(rng)).empty();
+  }
+  EXPECT_GE(right, 29);
+  const auto p = std::filesystem::temp_directory_path() / ("percept-team-unknown-" + std::to_string(::getpid()) + ".yml");
+  t.save(p.string());
+  TeamClassifier back;
+  back.load(p.string());
+  EXPECT_TRUE(back.answers_unknown());
+  EXPECT_EQ(back.classify(body_only(rng)), "");
+  std::filesystem::remove(p);
+}
+
 }  // namespace
 }  // namespace percept::vision

@@ -141,6 +141,34 @@ TEST(Render, VisibleFractionFollowsOcclusionAndTheImageBorder) {
   EXPECT_NEAR(b->visible_fraction, 0.5, 0.06);
 }
 
+TEST(Render, MarkerPixelsAreTheTeamColourOnTopAndNoneWhenTheTopIsOutOfView) {
+  const Renderer r({}, {}, FieldSpec{});
+  World w = ball_world(300, 100, 0, 30);
+  w.robots.push_back({Team::kYellow, 1, {70, 0, 0}, {}});
+  const auto f = r.render(w, clean(), 1);
+  const ObjectTruth* robot = find(f, Kind::kTeammate);  // our own team is yellow
+  ASSERT_NE(robot, nullptr);
+  ASSERT_GT(robot->marker_pixels, 20);
+  EXPECT_EQ(robot->marker_pixels, cv::countNonZero(f.marker(robot->box))) << "every marker pixel is the robot's";
+  EXPECT_EQ(cv::countNonZero(f.marker), robot->marker_pixels);
+  const cv::Scalar colour = cv::mean(f.image, f.marker);
+  EXPECT_GT(colour[2], colour[0] + 60) << "yellow: red well above blue";
+  EXPECT_GT(colour[1], colour[0] + 60) << "yellow: green well above blue";
+  cv::Mat rows;
+  cv::reduce(f.marker, rows, 1, cv::REDUCE_MAX);
+  EXPECT_EQ(cv::countNonZero(rows.rowRange(robot->box.y + robot->box.height / 2, f.marker.rows)), 0) << "on top";
+  // The head tilted down further: the robot's top is above the image, its
+  // body shows, its marker does not.
+  w.robots.back().pose = {40, 0, 0};
+  w.self.tilt_deg = 50;
+  const auto close = r.render(w, clean(), 1);
+  const ObjectTruth* cut = find(close, Kind::kTeammate);
+  ASSERT_NE(cut, nullptr);
+  EXPECT_EQ(cut->box.y, 0);
+  EXPECT_GT(cut->visible_pixels, 1000);
+  EXPECT_EQ(cut->marker_pixels, 0);
+}
+
 TEST(Render, IrDistancesAgreeWithGeometry) {
   World w;
   w.self.pose = {0, 0, 0};

@@ -43,6 +43,30 @@ TEST_F(VocFolder, ReadsBoxesZeroBasedWithFlags) {
   EXPECT_TRUE(v[0].objects[1].difficult);
   EXPECT_TRUE(v[0].objects[1].truncated);
   EXPECT_EQ(v[0].objects[1].box, cv::Rect(0, 0, 1, 2));
+  EXPECT_EQ(v[0].objects[1].marker_px, -1) << "not counted";
+}
+
+TEST_F(VocFolder, TheTeamIsVisibleWhereTheMarkerShows) {
+  const auto robot = [](const std::string& extra) {
+    return "<object><name>opponent</name>" + extra + "<bndbox><xmin>1</xmin><ymin>1</ymin><xmax>9</xmax><ymax>9</ymax></bndbox></object>";
+  };
+  write("a.xml", "<annotation><filename>a.png</filename>" + robot("<team>blue</team><marker_px>0</marker_px>") +
+                     robot("<team>blue</team><marker_px>" + std::to_string(kMinMarkerPixels) + "</marker_px>") +
+                     robot("<team>blue</team>") + robot("") + "</annotation>");
+  const auto v = read_voc(root_.string());
+  ASSERT_EQ(v.at(0).objects.size(), 4u);
+  EXPECT_EQ(v[0].objects[0].marker_px, 0);
+  EXPECT_FALSE(team_visible(v[0].objects[0]));
+  EXPECT_TRUE(team_visible(v[0].objects[1]));
+  EXPECT_TRUE(team_visible(v[0].objects[2])) << "a labelled team without a pixel count is taken as seen";
+  EXPECT_FALSE(team_visible(v[0].objects[3])) << "no team";
+  write("a.xml", "<annotation><filename>a.png</filename>" + robot("<team>blue</team><marker_px>many</marker_px>") + "</annotation>");
+  try {
+    read_voc(root_.string());
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("marker_px"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(VocFolder, ErrorsNameTheFile) {

@@ -46,12 +46,19 @@ VocImage read_annotation(const fs::path& xml, const fs::path& root) {
     }
     o.difficult = node.get<int>("difficult", 0) != 0;
     o.truncated = node.get<int>("truncated", 0) != 0;
+    if (node.get_child_optional("marker_px")) {
+      const auto px = node.get_optional<int>("marker_px");
+      if (!px || *px < 0) throw std::runtime_error(xml.string() + ": object '" + o.name + "' has a <marker_px> that is not a count");
+      o.marker_px = *px;
+    }
     img.objects.push_back(o);
   }
   return img;
 }
 
 }  // namespace
+
+bool team_visible(const VocObject& o) { return !o.team.empty() && (o.marker_px < 0 || o.marker_px >= kMinMarkerPixels); }
 
 std::vector<VocImage> read_voc(const std::string& root_dir, const std::string& image_set) {
   const fs::path root(root_dir);

@@ -17,7 +17,16 @@ struct VocObject {
   cv::Rect box;       // 0-based, exclusive right/bottom
   bool difficult = false;
   bool truncated = false;
+  // <marker_px> (percept-sim, robots): how many pixels show the team marker;
+  // -1 when the annotation does not say.
+  int marker_px = -1;
 };
+
+// Whether the object's team can be told from the image: it has a <team>,
+// and its marker shows in at least kMinMarkerPixels pixels (or the
+// annotation does not count them: a labelling tool's team is taken as seen).
+constexpr int kMinMarkerPixels = 12;
+bool team_visible(const VocObject& o);
 
 struct VocImage {
   std::string image_path;

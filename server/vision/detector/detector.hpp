@@ -64,7 +64,7 @@ struct ClassModel {
 
 struct Detection {
   std::string cls;
-  std::string team;  // robots: the marker colour
+  std::string team;  // robots: the marker colour, or "" when no marker was seen
   cv::Rect box;      // the object's box (the window less its margin), inside the image
   cv::Point2d centroid;
   double confidence = 0;

@@ -74,12 +74,14 @@ cv::Mat TeamClassifier::features(const cv::Mat& bgr) const {
 }
 
 void TeamClassifier::train(const std::vector<cv::Mat>& windows, const std::vector<std::string>& teams) {
-  names_.clear();
+  std::vector<std::string> names;
   for (const auto& t : teams) {
-    if (std::find(names_.begin(), names_.end(), t) == names_.end()) names_.push_back(t);
+    if (!t.empty() && std::find(names.begin(), names.end(), t) == names.end()) names.push_back(t);
   }
-  std::sort(names_.begin(), names_.end());
-  if (names_.size() < 2) throw std::invalid_argument("a team classifier needs robots of two teams or more");
+  std::sort(names.begin(), names.end());
+  if (names.size() < 2) throw std::invalid_argument("a team classifier needs robots of two teams or more");
+  names_ = names;
+  unknown_ = std::find(teams.begin(), teams.end(), std::string()) != teams.end();
   cv::Mat x, y;
   for (std::size_t i = 0; i < windows.size(); ++i) {
     x.push_back(features(windows[i]));
@@ -94,7 +96,7 @@ void TeamClassifier::train(const std::vector<cv::Mat>& windows, const std::vecto
 std::string TeamClassifier::classify(const cv::Mat& bgr) const {
   if (!trained()) throw std::logic_error("TeamClassifier used before training or loading");
   const int k = static_cast<int>(svm_->predict(features(bgr)));
-  return k >= 0 && k < static_cast<int>(names_.size()) ? names_[static_cast<std::size_t>(k)] : std::string();
+  return k >= 0 && k < static_cast<int>(names_.size()) ? names_[static_cast<std::size_t>(k)] : std::string();  // "": no marker
 }
 
 void TeamClassifier::save(const std::string& path) const {
@@ -102,20 +104,22 @@ void TeamClassifier::save(const std::string& path) const {
   cv::FileStorage fs(path, cv::FileStorage::WRITE);
   if (!fs.isOpened()) throw std::runtime_error(path + ": cannot write the team classifier");
   svm_->write(fs);
-  fs << "percept_teams" << names_ << "percept_team_features" << static_cast<int>(kind_) << "percept_margin" << margin_;
+  fs << "percept_teams" << names_ << "percept_team_features" << static_cast<int>(kind_) << "percept_margin" << margin_
+     << "percept_unknown" << static_cast<int>(unknown_);
 }
 
 void TeamClassifier::load(const std::string& path) {
   const cv::FileStorage fs = open_model_file(path, "team classifier");
   auto svm = cv::ml::SVM::create();
   std::vector<std::string> names;
-  int kind = 0;
+  int kind = 0, unknown = 0;
   double margin = 0.15;
   try {
     svm->read(fs.root());
     fs["percept_teams"] >> names;
     kind = fs["percept_team_features"].empty() ? 1 : static_cast<int>(fs["percept_team_features"]);
     if (!fs["percept_margin"].empty()) margin = static_cast<double>(fs["percept_margin"]);
+    if (!fs["percept_unknown"].empty()) unknown = static_cast<int>(fs["percept_unknown"]);
   } catch (const cv::Exception& e) {
     throw std::runtime_error(path + ": not a team classifier (" + e.msg + ")");
   }
@@ -126,7 +130,9 @@ void TeamClassifier::load(const std::string& path) {
     throw std::runtime_error(path + ": unknown percept_team_features " + std::to_string(kind));
   }
   if (!(margin >= 0 && margin <= 2)) throw std::runtime_error(path + ": percept_margin out of range (0..2)");
+  if (unknown != 0 && unknown != 1) throw std::runtime_error(path + ": percept_unknown is not 0 or 1");
   kind_ = static_cast<TeamFeatures>(kind);
+  unknown_ = unknown == 1;
   margin_ = margin;
   svm_ = svm;
   names_ = names;

@@ -23,10 +23,14 @@ class TeamClassifier {
  public:
   // `margin`: the windows' crop margin round the object's box.
   explicit TeamClassifier(TeamFeatures kind = TeamFeatures::kMarker, double margin = 0.15) : kind_(kind), margin_(margin) {}
-  // `windows[i]` is a colour window of a robot of team `teams[i]`.
+  // `windows[i]` is a colour window of a robot of team `teams[i]`; "" is a
+  // robot whose marker is out of view, which the classifier then learns to
+  // answer with "" (team unknown) rather than guess.
   void train(const std::vector<cv::Mat>& windows, const std::vector<std::string>& teams);
+  // The team, or "" when the classifier sees no marker.
   std::string classify(const cv::Mat& bgr_window) const;
   const std::vector<std::string>& teams() const { return names_; }
+  bool answers_unknown() const { return unknown_; }
   bool trained() const { return svm_ && svm_->isTrained(); }
 
   void save(const std::string& path) const;
@@ -42,7 +46,8 @@ class TeamClassifier {
   TeamFeatures kind_;
   double margin_;
   cv::Ptr<cv::ml::SVM> svm_;
-  std::vector<std::string> names_;
+  std::vector<std::string> names_;  // the teams, sorted; class names_.size() is "no marker" when unknown_
+  bool unknown_ = false;
 };
 
 }  // namespace percept::vision

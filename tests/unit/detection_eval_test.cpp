@@ -1,0 +1,76 @@
+#include <gtest/gtest.h>
+
+#include "eval_tool/detection_eval.hpp"
+
+namespace percept::eval {
+namespace {
+
+vision::VocObject object(const std::string& name, cv::Rect box, const std::string& team = "", int marker_px = -1,
+                         bool difficult = false) {
+  vision::VocObject o;
+  o.name = name;
+  o.box = box;
+  o.team = team;
+  o.marker_px = marker_px;
+  o.difficult = difficult;
+  return o;
+}
+
+vision::Detection detection(const std::string& cls, cv::Rect box, const std::string& team = "") {
+  vision::Detection d;
+  d.cls = cls;
+  d.box = box;
+  d.team = team;
+  return d;
+}
+
+vision::ModelInfo model(const std::string& cls, std::vector<std::string> voc_names) {
+  vision::ModelInfo m;
+  m.cls = cls;
+  m.voc_names = std::move(voc_names);
+  return m;
+}
+
+TEST(DetectionEval, MatchesByIoUAndIgnoresDifficultObjects) {
+  const auto ball = model("ball", {"ball"});
+  const std::vector<vision::VocObject> truth = {object("ball", {100, 100, 40, 40}),
+                                                object("ball", {300, 100, 40, 40}, "", -1, true),
+                                                object("ball", {500, 300, 20, 20})};
+  // The first found (IoU 0.64), the difficult one found (neither way), the
+  // third missed by a box too far off (IoU 1/3), and one false alarm.
+  const std::vector<vision::Detection> dets = {detection("ball", {108, 100, 40, 40}), detection("ball", {300, 100, 40, 40}),
+                                               detection("ball", {510, 300, 20, 20}), detection("ball", {10, 400, 30, 30}),
+                                               detection("robot", {100, 100, 40, 40})};
+  Tally t;
+  score(ball, truth, dets, {}, t);
+  EXPECT_EQ(t.images, 1);
+  EXPECT_EQ(t.must, 2);
+  EXPECT_EQ(t.found, 1);
+  EXPECT_EQ(t.classified, 1);
+  EXPECT_EQ(t.false_alarms, 2) << "the far-off box and the stray one; the robot is another model's";
+  ASSERT_EQ(t.missed.size(), 1u);
+  EXPECT_EQ(t.missed[0], cv::Rect(500, 300, 20, 20));
+}
+
+TEST(DetectionEval, ATeamIsNeededWhereTheMarkerShowsAndNeverWrong) {
+  const auto robot = model("robot", {"teammate", "opponent"});
+  const cv::Rect a(0, 0, 50, 50), b(100, 0, 50, 50), c(200, 0, 50, 50), d(300, 0, 50, 50), e(400, 0, 50, 50), f(500, 0, 50, 50);
+  const std::vector<vision::VocObject> truth = {
+      object("opponent", a, "blue", 100), object("opponent", b, "blue", 100), object("opponent", c, "blue", 100),
+      object("teammate", d, "yellow", 0), object("teammate", e, "yellow", 0), object("teammate", f, "yellow", 0)};
+  const std::vector<vision::Detection> dets = {
+      detection("robot", a, "blue"), detection("robot", b, ""), detection("robot", c, "yellow"),     // marker in view
+      detection("robot", d, ""), detection("robot", e, "yellow"), detection("robot", f, "blue")};  // out of view
+  Tally t;
+  score(robot, truth, dets, {}, t);
+  EXPECT_EQ(t.must, 6);
+  EXPECT_EQ(t.found, 6);
+  EXPECT_EQ(t.classified, 3) << "a: its team; d: unknown; e: its team";
+  EXPECT_EQ(t.must_marker_seen, 3);
+  EXPECT_EQ(t.classified_marker_seen, 1);
+  EXPECT_EQ(t.team_unknown, 2);
+  EXPECT_EQ(t.wrong_team, (std::vector<cv::Rect>{b, c, f}));
+}
+
+}  // namespace
+}  // namespace percept::eval
