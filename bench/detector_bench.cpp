@@ -4,13 +4,17 @@
 // one run, one core. Prints milliseconds per frame, the ball recall each
 // reaches on the frames (must-find balls, IoU >= 0.5), and the ratio; JSON
 // with --json.
-//   detector_bench [--models DIR (models)] [--classes ball,robot,goal] [--frames N (40)] [--json FILE]
+//   detector_bench [--models DIR (models)] [--classes ball,robot,goal] [--frames N (40)] [--reps N (2)]
+//                  [--ours-only] [--json FILE]
+// --ours-only times our detector alone (no comparison): for a profiler.
 //
 // detectMultiScale cannot search below its cascade's window (20 px, a ball
 // of 17 px), so it runs at min size = the window and scale factor 1.15, its
 // best recall on these frames; ours searches from 10 px (upsampled).
 
+#include <array>
 #include <chrono>
+#include <map>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -62,14 +66,18 @@ struct Side {
 
 int main(int argc, char** argv) {
   std::string models = "models", classes = "ball,robot,goal", json;
-  int frames = 40;
+  int frames = 40, reps = 2;
+  bool ours_only = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--models") && i + 1 < argc) models = argv[++i];
     else if (!std::strcmp(argv[i], "--classes") && i + 1 < argc) classes = argv[++i];
     else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) frames = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json = argv[++i];
+    else if (!std::strcmp(argv[i], "--ours-only")) ours_only = true;
+    else if (!std::strcmp(argv[i], "--reps") && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
     else {
-      std::printf("usage: detector_bench [--models DIR (models)] [--classes ball,robot,goal] [--frames N (40)] [--json FILE]\n");
+      std::printf("usage: detector_bench [--models DIR (models)] [--classes ball,robot,goal] [--frames N (40)] [--reps N (2)]\n"
+                  "                      [--ours-only (no whole-image or OpenCV side: for a profiler)] [--json FILE]\n");
       return std::strcmp(argv[i], "--help") == 0 ? 0 : 2;
     }
   }
@@ -102,12 +110,27 @@ int main(int argc, char** argv) {
     }
     return b;
   };
-  for (int rep = 0; rep < 2; ++rep) {  // interleaved, so all sides see the same machine
+  std::vector<vision::ModelStats> stats;
+  std::map<std::string, std::array<double, 5>> parts;  // per model, ms: scan, SVM stage, ground prior, channel, after
+  for (int rep = 0; rep < reps; ++rep) {  // interleaved, so all sides see the same machine
     for (std::size_t i = 0; i < shots.size(); ++i) {
       const cv::Mat& img = shots[i].image;
       auto t0 = std::chrono::steady_clock::now();
-      const auto a = detector.detect(img, prior, &poses[i]);
+      const auto a = detector.detect(img, prior, &poses[i], &stats);
       auto t1 = std::chrono::steady_clock::now();
+      for (const auto& st : stats) {
+        auto& p = parts[st.cls];
+        p[0] += st.cascade_ms - st.prior_ms - st.channel_ms;
+        p[1] += st.svm_ms;
+        p[2] += st.prior_ms;
+        p[3] += st.channel_ms;
+        p[4] += st.post_ms;
+      }
+      if (ours_only) {
+        ours.seconds += std::chrono::duration<double>(t1 - t0).count();
+        if (rep == 0) ours.found += balls_found(shots[i], ball_boxes(a), &ours.must);
+        continue;
+      }
       const auto b = detector.detect(img, whole, &poses[i]);
       auto t2 = std::chrono::steady_clock::now();
       cv::Mat grey;
@@ -131,12 +154,21 @@ int main(int argc, char** argv) {
       }
     }
   }
-  const double n = 2.0 * frames;
+  const double n = static_cast<double>(reps) * frames;
   std::printf("640x480, one core, models %s (%zu), %d frames\n", classes.c_str(), names.size(), frames);
   std::printf("%-30s %10s %12s\n", "", "ms/frame", "ball recall");
   for (const Side* s : {&ours, &full, &cv}) {
+    if (ours_only && s != &ours) continue;
     std::printf("%-30s %10.2f %11.1f%%\n", s->name, 1000 * s->seconds / n, 100.0 * s->found / std::max(1, s->must));
   }
+  double model_ms = 0;
+  std::printf("ours, per model and frame (ms): scan, SVM stage, ground prior, channel conversion, after the SVM (refinement, team)\n");
+  for (const auto& [cls, p] : parts) {
+    std::printf("  %-6s %6.2f %6.2f %6.2f %6.2f %6.2f\n", cls.c_str(), p[0] / n, p[1] / n, p[2] / n, p[3] / n, p[4] / n);
+    for (double v : p) model_ms += v / n;
+  }
+  std::printf("  the rest (outside the models' loop): %.2f\n", 1000 * ours.seconds / n - model_ms);
+  if (ours_only) return 0;
   std::printf("ratio detectMultiScale / percept (ground prior): %.2f; whole image / ground prior: %.2f\n",
               cv.seconds / ours.seconds, full.seconds / ours.seconds);
   if (!json.empty()) {

@@ -85,8 +85,8 @@ TEST(Cascade, OurXmlLoadsInOpenCvAndMakesTheSameDecisions) {
       cv_cascade.detectMultiScale(img, theirs, 1.1, 0, 0, c.window, c.window);
       std::set<std::pair<int, int>> their_set;
       for (const auto& r : theirs) their_set.insert({r.x, r.y});
-      const IntegralImage ii(img);
-      const CompiledCascade compiled(back, ii);  // the scan's evaluator
+      const IntegralImage ii(img), wide(img, img.cols + 17);  // the scan's tables are as wide as its widest band
+      const CompiledCascade compiled(back, ii.stride()), compiled_wide(back, wide.stride());  // the scan's evaluator
       std::set<std::pair<int, int>> ours;
       // OpenCV's scan at scale 1 (found by experiment): every second pixel,
       // x up to cols - width, y below rows - height, and the window after
@@ -96,7 +96,8 @@ TEST(Cascade, OurXmlLoadsInOpenCvAndMakesTheSameDecisions) {
         for (int x = 0; x <= img.cols - c.window.width; x += 2) {
           const int passed = back.stages_passed(ii, {x, y});
           if (const float norm = back.norm_factor(ii, {x, y}); norm != 0) {
-            ASSERT_EQ(compiled.stages_passed({x, y}, norm), passed) << "compiled cascade at " << x << "," << y;
+            ASSERT_EQ(compiled.stages_passed(ii, {x, y}, norm), passed) << "compiled cascade at " << x << "," << y;
+            ASSERT_EQ(compiled_wide.stages_passed(wide, {x, y}, norm), passed) << "wider tables at " << x << "," << y;
           }
           if (passed == static_cast<int>(back.stages.size())) ours.insert({x, y});
           if (passed == 0) x += 2;

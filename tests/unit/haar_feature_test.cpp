@@ -43,6 +43,22 @@ TEST(IntegralImage, SumsMatchBruteForce) {
     ASSERT_NEAR(ii.stddev(r), sd[0], 1e-6);
   }
   EXPECT_THROW(IntegralImage(cv::Mat(4, 4, CV_8UC3)), std::invalid_argument);
+  // Tables with longer rows than the image's, and an image inside a larger
+  // one, give the same sums.
+  const cv::Mat big = random_image(90, 70, 5);
+  const cv::Mat inner = big(cv::Rect(7, 9, 61, 47));
+  const IntegralImage wide(inner, 100);
+  EXPECT_EQ(wide.stride(), 100);
+  EXPECT_EQ(wide.size(), cv::Size(61, 47));
+  for (int i = 0; i < 200; ++i) {
+    const int x = static_cast<int>(rng() % 61), y = static_cast<int>(rng() % 47);
+    const cv::Rect r(x, y, 1 + static_cast<int>(rng() % (61 - x)), 1 + static_cast<int>(rng() % (47 - y)));
+    ASSERT_EQ(wide.sum(r), brute_sum(inner, r));
+    cv::Mat sq;
+    inner(r).convertTo(sq, CV_64F);
+    ASSERT_DOUBLE_EQ(wide.squared_sum(r), cv::sum(sq.mul(sq))[0]);
+  }
+  EXPECT_THROW(IntegralImage(inner, 61), std::invalid_argument) << "a stride shorter than a row and its border";
 }
 
 TEST(HaarFeature, ValuesMatchBruteForceSumsOfTheWeightedRectangles) {

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "settings/choice.hpp"
+#include "vision/haar/area_resize.hpp"
 
 namespace percept::vision {
 namespace {
@@ -22,6 +23,32 @@ cv::Rect component_box(const cv::Mat& stats, int i) {
           stats.at<int>(i, cv::CC_STAT_HEIGHT)};
 }
 
+// A window's part inside the image, at most kMaxSide px a side: halved (by
+// area_resize) as often as it takes. The regions are found there and
+// their boxes scaled back: a robot seen close, a 300 px window, comes out
+// within a pixel at a quarter of the cost. (At 96 px, two goals of the
+// 259 held-out ones lost IoU 0.5.)
+constexpr int kMaxSide = 160;
+struct Shrunk {
+  cv::Mat pixels;
+  cv::Point origin;  // of the part, in the image
+  int factor = 1;    // image px per shrunk px
+  cv::Rect to_image(const cv::Rect& r) const { return {r.x * factor + origin.x, r.y * factor + origin.y, r.width * factor, r.height * factor}; }
+  cv::Point to_shrunk(cv::Point p) const { return {(p.x - origin.x) / factor, (p.y - origin.y) / factor}; }
+};
+
+Shrunk shrunk_part(const cv::Mat& channel, const cv::Rect& roi) {
+  Shrunk s;
+  s.origin = roi.tl();
+  while (std::max(roi.width, roi.height) > kMaxSide * s.factor) s.factor *= 2;
+  if (s.factor == 1) {
+    s.pixels = channel(roi);
+  } else {
+    area_resize(channel(roi), s.pixels, {std::max(1, roi.width / s.factor), std::max(1, roi.height / s.factor)});
+  }
+  return s;
+}
+
 }  // namespace
 
 Refine parse_refine(const std::string& name) {
@@ -33,27 +60,31 @@ Refine parse_refine(const std::string& name) {
 std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box, bool dark) {
   const cv::Rect roi = window & cv::Rect({0, 0}, channel.size());
   if (roi.width < 4 || roi.height < 4) return std::nullopt;
+  const Shrunk part = shrunk_part(channel, roi);
+  const cv::Mat& px = part.pixels;
   cv::Mat mask, labels, stats, centroids;
-  cv::threshold(channel(roi), mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  cv::threshold(px, mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
   // Otsu splits anything, noise too: the two parts must differ clearly.
-  if (cv::mean(channel(roi), mask)[0] - cv::mean(channel(roi), ~mask)[0] < kMinContrast) return std::nullopt;
+  if (cv::mean(px, mask)[0] - cv::mean(px, ~mask)[0] < kMinContrast) return std::nullopt;
   if (dark) mask = ~mask;
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  const cv::Point centre(window.x + window.width / 2 - roi.x, window.y + window.height / 2 - roi.y);
+  const cv::Point centre = part.to_shrunk({window.x + window.width / 2, window.y + window.height / 2});
+  const cv::Rect all({0, 0}, px.size());
   int best = 0;
-  if (cv::Rect({0, 0}, roi.size()).contains(centre)) best = labels.at<int>(centre);
-  const cv::Rect box_in_roi = (box - roi.tl()) & cv::Rect({0, 0}, roi.size());
+  if (all.contains(centre)) best = labels.at<int>(centre);
+  const cv::Point box_tl = part.to_shrunk(box.tl());
+  const cv::Rect box_in_part = cv::Rect(box_tl, cv::Size(std::max(1, box.width / part.factor), std::max(1, box.height / part.factor))) & all;
   if (best == 0) {  // the centre is background: the largest bright region over the box
     int area = 0;
     for (int i = 1; i < n; ++i) {
-      if ((component_box(stats, i) & box_in_roi).area() > 0 && stats.at<int>(i, cv::CC_STAT_AREA) > area) {
+      if ((component_box(stats, i) & box_in_part).area() > 0 && stats.at<int>(i, cv::CC_STAT_AREA) > area) {
         area = stats.at<int>(i, cv::CC_STAT_AREA);
         best = i;
       }
     }
   }
   if (best == 0) return std::nullopt;
-  const cv::Rect r = component_box(stats, best) + roi.tl();
+  const cv::Rect r = part.to_image(component_box(stats, best)) & roi;
   const double inter = (r & box).area();
   if (inter < 0.3 * (r.area() + box.area() - inter)) return std::nullopt;
   return r;
@@ -62,7 +93,8 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
 std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window) {
   const cv::Rect roi = window & cv::Rect({0, 0}, chroma.size());
   if (roi.width < 4 || roi.height < 4) return std::nullopt;
-  const cv::Mat c = chroma(roi);
+  const Shrunk part = shrunk_part(chroma, roi);
+  const cv::Mat& c = part.pixels;
   cv::Mat high, low;
   const double split = cv::threshold(c, high, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
   low = ~high;
@@ -80,7 +112,7 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
     box |= component_box(stats, i);
   }
   if (box.empty()) return std::nullopt;
-  box += roi.tl();
+  box = part.to_image(box) & roi;
   // The window may show only part of the object (a goal seen close or from
   // the side is wider than any window): the regions clearly of the same
   // colour (half-way from the split to the colour's mean: the carpet, near
@@ -88,7 +120,7 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
   // the whole image at a quarter of its size, extend it.
   constexpr int kShrink = 4;
   cv::Mat small, colour;
-  cv::resize(chroma, small, {chroma.cols / kShrink, chroma.rows / kShrink}, 0, 0, cv::INTER_AREA);
+  area_resize(chroma, small, {chroma.cols / kShrink, chroma.rows / kShrink});
   const double clearly = (split + (high_is_colour ? mean_high : mean_low)) / 2;
   cv::threshold(small, colour, clearly, 255, high_is_colour ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV);
   const int m = cv::connectedComponentsWithStats(colour, labels, stats, centroids, 8, CV_32S);
@@ -100,8 +132,8 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
   }
   for (int i = 1; i < m; ++i) {
     if (!touches[static_cast<std::size_t>(i)]) continue;
-    const cv::Rect part = component_box(stats, i);
-    const cv::Rect grown(part.x * kShrink, part.y * kShrink, part.width * kShrink, part.height * kShrink);
+    const cv::Rect region = component_box(stats, i);
+    const cv::Rect grown(region.x * kShrink, region.y * kShrink, region.width * kShrink, region.height * kShrink);
     box |= grown & cv::Rect({0, 0}, chroma.size());
   }
   return box;

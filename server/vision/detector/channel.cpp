@@ -17,17 +17,23 @@ cv::Mat channel_of(const cv::Mat& bgr, Channel c) {
   return f.get(c);
 }
 
+void FrameChannels::reset(const cv::Mat& bgr) {
+  bgr_ = bgr;
+  have_grey_ = have_ycc_ = false;
+}
+
 const cv::Mat& FrameChannels::get(Channel c) {
   if (c == Channel::kGrey) {
-    if (grey_.empty()) cv::cvtColor(bgr_, grey_, cv::COLOR_BGR2GRAY);
+    if (!have_grey_) cv::cvtColor(bgr_, grey_, cv::COLOR_BGR2GRAY);
+    have_grey_ = true;
     return grey_;
   }
-  if (ycc_[0].empty()) {
-    cv::Mat ycc;
-    cv::cvtColor(bgr_, ycc, cv::COLOR_BGR2YCrCb);
-    cv::split(ycc, ycc_);
+  if (!have_ycc_) {
+    cv::cvtColor(bgr_, ycc_, cv::COLOR_BGR2YCrCb);
+    cv::split(ycc_, planes_);
+    have_ycc_ = true;
   }
-  return ycc_[c == Channel::kY ? 0 : c == Channel::kCr ? 1 : 2];
+  return planes_[c == Channel::kY ? 0 : c == Channel::kCr ? 1 : 2];
 }
 
 }  // namespace percept::vision

@@ -20,15 +20,21 @@ cv::Mat channel_of(const cv::Mat& bgr, Channel c);
 
 // The channels of one frame, each converted on first use: Y, Cr and Cb
 // come from one YCrCb conversion split into its planes (the ball's model
-// wants Cr and the goal's Cb of the same frame).
+// wants Cr and the goal's Cb of the same frame). One FrameChannels kept
+// from frame to frame (reset) converts into the same buffers: fresh ones
+// for every 640x480 frame cost as much in page faults as the conversions.
 class FrameChannels {
  public:
-  explicit FrameChannels(const cv::Mat& bgr) : bgr_(bgr) {}
+  FrameChannels() = default;
+  explicit FrameChannels(const cv::Mat& bgr) { reset(bgr); }
+  // Another frame; what get returned before is overwritten on next use.
+  void reset(const cv::Mat& bgr);
   const cv::Mat& get(Channel c);
 
  private:
-  const cv::Mat& bgr_;
-  cv::Mat grey_, ycc_[3];
+  cv::Mat bgr_;
+  cv::Mat grey_, ycc_, planes_[3];
+  bool have_grey_ = false, have_ycc_ = false;
 };
 
 }  // namespace percept::vision

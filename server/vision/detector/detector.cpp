@@ -13,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "vision/detector/ground_prior.hpp"
+#include "vision/haar/area_resize.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 #include "vision/haar/cascade_xml.hpp"
 
@@ -138,7 +139,8 @@ std::shared_ptr<const GroundPrior> Detector::prior_for(std::size_t model, const 
 
 std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions& o, const Eigen::Isometry3d* pose,
                                         std::vector<ModelStats>* stats) const {
-  FrameChannels channels(bgr);  // each converted once per frame
+  thread_local FrameChannels channels;  // each converted once per frame, into the buffers of the last
+  channels.reset(bgr);
   const camera::CameraModel camera = camera_.intrinsics().width_px == bgr.cols && camera_.intrinsics().height_px == bgr.rows
                                          ? camera_
                                          : camera::CameraModel(camera_.intrinsics().resized(bgr.cols, bgr.rows));
@@ -179,14 +181,15 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     std::vector<double> scores;
     for (std::size_t g = 0; g < groups.size(); ++g) {
       // The cascade alone ranks its groups by how many windows agree.
-      const double d = o.svm_stage ? m.svm.decision(window_pixels(bgr, groups[g])) : counts[g];
+      const double d = o.svm_stage ? m.svm.decision(shrunk_window(bgr, groups[g], m.svm.window())) : counts[g];
       if (d > 0) {
         kept.push_back(groups[g]);
         scores.push_back(d);
       }
     }
+    const auto t2 = std::chrono::steady_clock::now();
     ms.cascade_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-    ms.svm_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+    ms.svm_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
     ms.cascade_accepted = static_cast<long>(groups.size());
     ms.svm_rejected = static_cast<long>(groups.size() - kept.size());
     const std::size_t first = out.size();
@@ -204,10 +207,11 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       }
       d.centroid = {d.box.x + d.box.width / 2.0, d.box.y + d.box.height / 2.0};
       d.confidence = o.svm_stage ? SvmStage::confidence(scores[i]) : 0.5;
-      if (m.team) d.team = m.team->classify(window_pixels(bgr, kept[i]));
+      if (m.team) d.team = m.team->classify(shrunk_window(bgr, kept[i], {TeamClassifier::kReaderPx, TeamClassifier::kReaderPx}));
       out.push_back(d);
     }
     if (m.info.one_per_team) merge_per_team(out, first);
+    ms.post_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t2).count();
     if (stats) stats->push_back(std::move(ms));
   }
   return out;

@@ -79,6 +79,8 @@ struct ModelStats {
   // Of cascade_ms: building the ground prior (0 when cached) and
   // converting the frame to the model's channel (0 when another model did).
   double prior_ms = 0, channel_ms = 0;
+  // After the SVM stage: suppression, box refinement, team colour.
+  double post_ms = 0;
 };
 
 struct DetectOptions {

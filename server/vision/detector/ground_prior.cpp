@@ -73,7 +73,7 @@ GroundPrior::GroundPrior(const camera::CameraModel& camera, const Eigen::Isometr
     // Objects standing on the floor along this column, nearer and nearer:
     // (box bottom, box height), then read off at every bottom row.
     std::vector<std::pair<double, double>> seen;
-    for (double v = -0.5 * k.height_px; v < table + 0.5 * k.height_px; v += 4) {  // heights change slowly with the row
+    for (double v = -0.5 * k.height_px; v < table + 0.5 * k.height_px; v += 8) {  // heights change slowly with the row
       const auto s = span_at(camera, robot_T_camera, u, v, profile);
       if (s && s->bottom > s->top) seen.emplace_back(s->bottom, s->bottom - s->top);
     }

@@ -5,6 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/haar/area_resize.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 #include "vision/haar/model_file.hpp"
 
@@ -20,7 +21,7 @@ std::vector<cv::Vec3b> colour_region(const cv::Mat& bgr, TeamFeatures kind, doub
     // object may stand).
     const cv::Rect top(bgr.cols / 5, bgr.rows / 20, std::max(1, bgr.cols * 3 / 5), std::max(1, bgr.rows * 2 / 5));
     cv::Mat w, ycc;
-    cv::resize(bgr(top & cv::Rect({0, 0}, bgr.size())), w, {24, 16}, 0, 0, cv::INTER_AREA);
+    area_resize(bgr(top & cv::Rect({0, 0}, bgr.size())), w, {24, 16});
     cv::cvtColor(w, ycc, cv::COLOR_BGR2YCrCb);
     for (int r = 0; r < ycc.rows; ++r) {
       for (int c = 0; c < ycc.cols; ++c) out.push_back(ycc.at<cv::Vec3b>(r, c));
@@ -34,9 +35,9 @@ std::vector<cv::Vec3b> colour_region(const cv::Mat& bgr, TeamFeatures kind, doub
   // just above the box top to 45 % of the way down.
   // At the window's own resolution up to 96 px: a marker seen edge-on is a
   // line a pixel or two high, which shrinking would blend into the body.
-  const int kSide = std::clamp(bgr.rows, 40, 96);
+  const int kSide = std::clamp(bgr.rows, 40, TeamClassifier::kReaderPx);
   cv::Mat w, ycc, y, dark;
-  cv::resize(bgr, w, {kSide, kSide}, 0, 0, kSide < bgr.rows ? cv::INTER_AREA : cv::INTER_LINEAR);
+  area_resize(bgr, w, {kSide, kSide});
   cv::cvtColor(w, ycc, cv::COLOR_BGR2YCrCb);
   cv::extractChannel(ycc, y, 0);
   cv::threshold(y, dark, 0, 1, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
@@ -59,10 +60,12 @@ cv::Mat TeamClassifier::features(const cv::Mat& bgr) const {
   // carpet a paler green): their Cr/Cb histogram, and their mean Cr and Cb.
   const std::vector<cv::Vec3b> region = colour_region(bgr, kind_, margin_);
   std::vector<std::pair<int, cv::Vec3b>> px;
+  px.reserve(region.size());
   for (const auto& p : region) px.emplace_back((p[1] - 128) * (p[1] - 128) + (p[2] - 128) * (p[2] - 128), p);
   const std::size_t n = std::max<std::size_t>(1, px.size() / 5);
-  std::partial_sort(px.begin(), px.begin() + static_cast<long>(n), px.end(),
-                    [](const auto& a, const auto& b) { return a.first > b.first; });
+  // The n most colourful, in any order (the histogram and means do not care).
+  std::nth_element(px.begin(), px.begin() + static_cast<long>(n - 1), px.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
   cv::Mat out = cv::Mat::zeros(1, kFeatures, CV_32F);
   for (std::size_t i = 0; i < n; ++i) {
     const auto& p = px[i].second;

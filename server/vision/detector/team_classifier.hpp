@@ -39,6 +39,8 @@ class TeamClassifier {
   void load(const std::string& path);
 
   static constexpr int kFeatures = 66;
+  // The most of a window's pixels the features look at (shrunk_window).
+  static constexpr int kReaderPx = 96;
   cv::Mat features(const cv::Mat& bgr_window) const;  // 1 x kFeatures, CV_32F
   TeamFeatures kind() const { return kind_; }
 

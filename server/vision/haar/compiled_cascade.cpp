@@ -2,8 +2,7 @@
 
 namespace percept::vision {
 
-CompiledCascade::CompiledCascade(const Cascade& c, const IntegralImage& ii) : ii_(ii) {
-  const int stride = ii.size().width + 1;
+CompiledCascade::CompiledCascade(const Cascade& c, int stride) : stride_(stride) {
   for (const Stage& st : c.stages) {
     for (const vision::Stump& s : st.stumps) {
       const HaarFeature& f = c.features[static_cast<std::size_t>(s.feature)];
@@ -24,8 +23,9 @@ CompiledCascade::CompiledCascade(const Cascade& c, const IntegralImage& ii) : ii
   }
 }
 
-int CompiledCascade::stages_passed(cv::Point o, float norm) const {
-  const std::int32_t* base = ii_.sum_row(o.y) + o.x;
+int CompiledCascade::stages_passed(const IntegralImage& ii, cv::Point o, float norm) const {
+  CV_DbgAssert(ii.stride() == stride_);
+  const std::int32_t* base = ii.sum_row(o.y) + o.x;
   std::size_t k = 0;
   int passed = 0;
   for (const auto& [end, threshold] : stage_end_threshold_) {

@@ -2,9 +2,9 @@
 // CompiledCascade: a Cascade laid out for scanning one integral image: each
 // stump carries its rectangles' corners as offsets from the window's
 // top-left entry of the sum table, so a feature costs its table reads and
-// nothing else (no feature lookup, no row arithmetic). Rebuilt for each
-// table stride (each band of a scan); the decisions are Cascade's, value
-// for value.
+// nothing else (no feature lookup, no row arithmetic). Built for one table
+// stride (IntegralImage::stride; a scan gives all its bands one); the
+// decisions are Cascade's, value for value.
 
 #include <array>
 #include <cstdint>
@@ -17,11 +17,13 @@ namespace percept::vision {
 
 class CompiledCascade {
  public:
-  CompiledCascade(const Cascade& cascade, const IntegralImage& ii);
+  CompiledCascade(const Cascade& cascade, int stride);
 
-  // Stages passed by the window at `origin` whose norm factor is `norm`
-  // (not 0): Cascade::stages_passed(ii, origin, norm).
-  int stages_passed(cv::Point origin, float norm) const;
+  // Stages passed by the window at `origin` of `ii` (whose stride must be
+  // this one's) whose norm factor is `norm` (not 0):
+  // Cascade::stages_passed(ii, origin, norm).
+  int stages_passed(const IntegralImage& ii, cv::Point origin, float norm) const;
+  int stride() const { return stride_; }
 
  private:
   struct Rect {
@@ -33,7 +35,7 @@ class CompiledCascade {
     int count;
     float threshold, left, right;
   };
-  const IntegralImage& ii_;
+  int stride_;
   std::vector<Stump> stumps_;
   std::vector<std::pair<std::size_t, float>> stage_end_threshold_;  // per stage: one past its last stump, threshold
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
@@ -14,16 +15,18 @@ namespace {
 
 // Scans one band of one pyramid level: `band` is the resized image whose
 // pixel (0, 0) is original pixel `origin`; windows with scaled top rows
-// [y0, y1].
-void scan_band(const Cascade& c, const cv::Mat& band, double s, cv::Point origin, int y0, int y1, cv::Size original,
-               bool pad_allowed, std::vector<cv::Rect>& hits, ScanStats* stats) {
+// [y0, y1]. `compiled` is the cascade compiled for the tables' stride:
+// that of the first band, the widest (the scales grow), and it serves every
+// later one.
+void scan_band(const Cascade& c, std::optional<CompiledCascade>& compiled, const cv::Mat& band, double s, cv::Point origin,
+               int y0, int y1, cv::Size original, bool pad_allowed, std::vector<cv::Rect>& hits, ScanStats* stats) {
   // One pair of tables per thread, kept from band to band and frame to
   // frame: allocating them afresh for every band cost a tenth of the scan
   // in page faults.
   thread_local IntegralImage ii;
   const auto t0 = std::chrono::steady_clock::now();
-  ii.assign(band);
-  const CompiledCascade compiled(c, ii);
+  if (!compiled || compiled->stride() < band.cols + 1) compiled.emplace(c, band.cols + 1);
+  ii.assign(band, compiled->stride());
   const auto t1 = std::chrono::steady_clock::now();
   const int step = s > 2.0 ? 1 : 2;
   const cv::Size win(static_cast<int>(std::lround(c.window.width * s)), static_cast<int>(std::lround(c.window.height * s)));
@@ -56,7 +59,7 @@ void scan_band(const Cascade& c, const cv::Mat& band, double s, cv::Point origin
       int passed = -1;
       if (contrast[static_cast<std::size_t>(x)] >= flat_below) {
         const float norm = c.norm_factor(ii, {x, y});
-        if (norm != 0) passed = compiled.stages_passed({x, y}, norm);
+        if (norm != 0) passed = compiled->stages_passed(ii, {x, y}, norm);
       }
       if (stats) {
         ++stats->windows;
@@ -97,7 +100,8 @@ std::vector<cv::Rect> scan(const Cascade& c, const cv::Mat& gray, const ScanOpti
   // Below the window's own size the image is upsampled (scale < 1).
   const double first = std::min(1.0, std::max(static_cast<double>(min.width) / c.window.width,
                                               static_cast<double>(min.height) / c.window.height));
-  cv::Mat scaled, padded;
+  thread_local cv::Mat scaled, padded;  // kept like the integral tables: no page faults from band to band
+  std::optional<CompiledCascade> compiled;
   for (double s = first;; s *= o.scale_factor) {
     const cv::Size win(static_cast<int>(std::lround(c.window.width * s)), static_cast<int>(std::lround(c.window.height * s)));
     const int px = static_cast<int>(std::lround(o.outside * win.width));
@@ -140,7 +144,7 @@ std::vector<cv::Rect> scan(const Cascade& c, const cv::Mat& gray, const ScanOpti
         cv::resize(gray.rowRange(rows), scaled, {sz.width, band_rows}, 0, 0, cv::INTER_LINEAR);
       }
       if (stats) stats->resize_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - resize_start).count();
-      scan_band(c, scaled, s, origin, static_cast<int>(std::floor((top - a) / s)),
+      scan_band(c, compiled, scaled, s, origin, static_cast<int>(std::floor((top - a) / s)),
                 static_cast<int>(std::ceil((last - a) / s)), gray.size(), o.outside > 0, hits, stats);
     }
   }

@@ -13,10 +13,12 @@ namespace percept::vision {
 class IntegralImage {
  public:
   IntegralImage() = default;
-  explicit IntegralImage(const cv::Mat& gray8) { assign(gray8); }
+  explicit IntegralImage(const cv::Mat& gray8, int stride = 0) { assign(gray8, stride); }
   // Recomputes both tables for another image, reusing their memory (a scan
-  // builds one per band of every scale).
-  void assign(const cv::Mat& gray8);
+  // builds one per band of every scale). `stride`: the length of the
+  // tables' rows, at least cols + 1 (0: cols + 1); a scan gives all its
+  // bands the widest band's, so one CompiledCascade serves them all.
+  void assign(const cv::Mat& gray8, int stride = 0);
 
   // Sum of the pixels in r (r must lie inside the image).
   std::int64_t sum(const cv::Rect& r) const {
@@ -38,10 +40,11 @@ class IntegralImage {
   // Standard deviation of the pixels in r (0 for a flat patch).
   double stddev(const cv::Rect& r) const;
 
-  cv::Size size() const { return {stride_ - 1, rows_}; }
+  cv::Size size() const { return {cols_, rows_}; }
+  int stride() const { return stride_; }
 
  private:
-  int stride_ = 1, rows_ = 0;  // the tables are (rows + 1) x stride, stride = cols + 1
+  int stride_ = 1, cols_ = 0, rows_ = 0;  // the tables are (rows + 1) x stride, stride >= cols + 1
   std::vector<std::int32_t> sum_;
   std::vector<std::uint32_t> sqsum_;  // sums of squares, modulo 2^32
 };

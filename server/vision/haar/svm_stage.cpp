@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/haar/area_resize.hpp"
 #include "vision/haar/model_file.hpp"
 
 namespace percept::vision {
@@ -26,7 +27,7 @@ SvmStage::SvmStage(cv::Size window)
 cv::Mat SvmStage::features(const cv::Mat& bgr) const {
   const cv::Size size = hog_->winSize;
   cv::Mat w, grey, ycc;
-  cv::resize(bgr, w, size, 0, 0, cv::INTER_AREA);
+  area_resize(bgr, w, size);
   cv::cvtColor(w, grey, cv::COLOR_BGR2GRAY);
   std::vector<float> h;
   hog_->compute(grey, h);
