@@ -14,7 +14,7 @@ model: cascade+svm
 dataset: build/datasets/train
 images: 1500
 positives: 2730
-training_seconds: 136.342
+training_seconds: 115.972
 stages_trained: 11
 features_used: 61
 svm_negatives: 2500

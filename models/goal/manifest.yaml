@@ -14,13 +14,13 @@ model: cascade+svm
 dataset: build/datasets/goal-train
 images: 2000
 positives: 1556
-training_seconds: 379.386
+training_seconds: 74.6914
 stages_trained: 15
 features_used: 282
 svm_negatives: 2500
-svm_threshold: -0.694967
+svm_threshold: -1.00313
 svm_held_out_hit_rate: 1
-svm_held_out_false_alarm: 0.194
+svm_held_out_false_alarm: 0.358
 settings:
   train:
     voc_names: ""

@@ -14,13 +14,13 @@ model: cascade+svm
 dataset: build/datasets/train
 images: 1500
 positives: 3260
-training_seconds: 180.281
+training_seconds: 143.058
 stages_trained: 15
 features_used: 228
 svm_negatives: 2500
-svm_threshold: -0.0924509
+svm_threshold: -0.165565
 svm_held_out_hit_rate: 0.99
-svm_held_out_false_alarm: 0.034
+svm_held_out_false_alarm: 0.038
 settings:
   train:
     voc_names: teammate,opponent

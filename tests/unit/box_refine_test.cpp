@@ -41,6 +41,20 @@ TEST(RefineBlob, ADarkBodyCutByTheTopEdgeGivesItsVisiblePart) {
   EXPECT_FALSE(refine_blob(img, cv::Rect(40, -30, 60, 80), cv::Rect(48, 0, 44, 42), false) == cv::Rect(50, 0, 40, 30));
 }
 
+TEST(RefineBlob, ALargeWindowIsReadHalvedAndItsBoxComesBackWithinAPixelOrTwo) {
+  cv::Mat img(480, 640, CV_8UC1, cv::Scalar(100));
+  cv::Mat noise(img.size(), CV_8UC1);
+  cv::RNG(9).fill(noise, cv::RNG::UNIFORM, 0, 10);
+  img += noise;
+  cv::rectangle(img, cv::Rect(101, 83, 257, 291), cv::Scalar(30), cv::FILLED);  // a robot seen close
+  const auto r = refine_blob(img, cv::Rect(60, 40, 340, 340), cv::Rect(90, 70, 280, 300), true);
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(r->x, 101, 2);
+  EXPECT_NEAR(r->y, 83, 2);
+  EXPECT_NEAR(r->br().x, 358, 2);
+  EXPECT_NEAR(r->br().y, 374, 2);
+}
+
 TEST(RefineBlob, AWindowAtTheImageEdgeGivesTheVisiblePart) {
   const cv::Mat img = scene({5, 60}, 12);  // cut by the left edge: x 0..17
   const auto r = refine_blob(img, cv::Rect(-12, 44, 32, 32), cv::Rect(-8, 48, 24, 24));
@@ -83,13 +97,19 @@ TEST(RefineColour, TheGoalsColouredPartsGiveItsBox) {
   EXPECT_NEAR(r->br().y, 76, 1);
 }
 
-TEST(RefineColour, AWindowOnPartOfTheGoalGrowsToTheWholeColouredRegion) {
-  const cv::Mat cb = goal_scene();
-  // The window ends at x 70; the goal's left part runs on to the robot at 90.
+TEST(RefineColour, AWindowOnPartOfTheGoalGrowsToTheWholeGoalPastTheRobotInFront) {
+  cv::Mat cb = goal_scene();
+  // Two things of the goal's colour that are not the goal: a robot's
+  // marker (small) in its rows, and a large patch well below them.
+  cb(cv::Rect(170, 50, 8, 3)).setTo(55);
+  cb(cv::Rect(20, 100, 60, 20)).setTo(55);
+  // The window ends at x 70; the goal's left part runs on to the robot at
+  // 90, its right part from 120 to 160.
   const auto r = refine_colour(cb, cv::Rect(30, 20, 40, 60));
   ASSERT_TRUE(r);
   EXPECT_NEAR(r->x, 40, 1);
-  EXPECT_NEAR(r->br().x, 90, 4);  // grown at a quarter of the resolution
+  EXPECT_NEAR(r->br().x, 160, 4);  // grown at a quarter of the resolution
+  EXPECT_NEAR(r->y, 40, 4);
   EXPECT_NEAR(r->br().y, 76, 4);
 }
 

@@ -130,11 +130,28 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
   for (int r = touched.y; r < touched.br().y; ++r) {
     for (int col = touched.x; col < touched.br().x; ++col) touches[static_cast<std::size_t>(labels.at<int>(r, col))] = true;
   }
-  for (int i = 1; i < m; ++i) {
-    if (!touches[static_cast<std::size_t>(i)]) continue;
+  const auto grow = [&](int i) {
     const cv::Rect region = component_box(stats, i);
     const cv::Rect grown(region.x * kShrink, region.y * kShrink, region.width * kShrink, region.height * kShrink);
     box |= grown & cv::Rect({0, 0}, chroma.size());
+  };
+  int touched_area = 0;
+  for (int i = 1; i < m; ++i) {
+    if (!touches[static_cast<std::size_t>(i)]) continue;
+    grow(i);
+    touched_area = std::max(touched_area, stats.at<int>(i, cv::CC_STAT_AREA));
+  }
+  // A robot or an obstacle in front splits a goal into parts side by side:
+  // the regions of its colour at least a quarter the size of the part found
+  // whose rows overlap its rows by a third of the lower of the two are the
+  // rest of it (a robot's marker, a thin ellipse, is smaller; the goal's
+  // nearer side reaches lower than the part behind).
+  const cv::Rect rows = box;
+  for (int i = 1; i < m; ++i) {
+    if (touches[static_cast<std::size_t>(i)] || stats.at<int>(i, cv::CC_STAT_AREA) * 4 < touched_area) continue;
+    const cv::Rect region = component_box(stats, i);
+    const int top = std::max(region.y * kShrink, rows.y), bottom = std::min((region.y + region.height) * kShrink, rows.br().y);
+    if ((bottom - top) * 3 >= std::min(region.height * kShrink, rows.height)) grow(i);
   }
   return box;
 }

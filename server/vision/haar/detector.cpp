@@ -55,32 +55,39 @@ void scan_band(const Cascade& c, std::optional<CompiledCascade>& compiled, const
         out[x] = area * sq - sum * sum;
       }
     }
+    // Flat windows cost a load and a compare: their count is kept here
+    // and added once per row.
+    const float* flatness = contrast.data();
+    long flat = 0;
     for (int x = 0; x < columns; x += step) {
-      int passed = -1;
-      if (contrast[static_cast<std::size_t>(x)] >= flat_below) {
-        const float norm = c.norm_factor(ii, {x, y});
-        if (norm != 0) passed = compiled->stages_passed(ii, {x, y}, norm);
+      if (flatness[x] < flat_below) {
+        ++flat;
+        continue;
       }
-      if (stats) {
-        ++stats->windows;
-        if (passed < 0) {
-          ++stats->flat;
-        } else if (passed < static_cast<int>(c.stages.size())) {
-          ++stats->rejected_at[static_cast<std::size_t>(passed)];
-        }
+      const float norm = c.norm_factor(ii, {x, y});
+      if (norm == 0) {
+        ++flat;
+        continue;
       }
-      if (passed == static_cast<int>(c.stages.size())) {
-        const cv::Rect r(origin.x + static_cast<int>(std::lround(x * s)), origin.y + static_cast<int>(std::lround(y * s)),
-                         win.width, win.height);
-        // Inside-only scans clip the rounding overshoot; windows allowed
-        // past the edge are returned whole (the caller pads them).
-        if (!pad_allowed) {
-          const cv::Rect inside = r & cv::Rect({0, 0}, original);
-          if (!inside.empty()) hits.push_back(inside);
-        } else {
-          hits.push_back(r);
-        }
+      const int passed = compiled->stages_passed(ii, {x, y}, norm);
+      if (passed < static_cast<int>(c.stages.size())) {
+        if (stats) ++stats->rejected_at[static_cast<std::size_t>(passed)];
+        continue;
       }
+      const cv::Rect r(origin.x + static_cast<int>(std::lround(x * s)), origin.y + static_cast<int>(std::lround(y * s)),
+                       win.width, win.height);
+      // Inside-only scans clip the rounding overshoot; windows allowed
+      // past the edge are returned whole (the caller pads them).
+      if (!pad_allowed) {
+        const cv::Rect inside = r & cv::Rect({0, 0}, original);
+        if (!inside.empty()) hits.push_back(inside);
+      } else {
+        hits.push_back(r);
+      }
+    }
+    if (stats) {
+      stats->windows += (columns + step - 1) / step;
+      stats->flat += flat;
     }
   }
   if (stats) {
