@@ -32,13 +32,13 @@ int CompiledCascade::stages_passed(const IntegralImage& ii, cv::Point o, float n
     double sum = 0;
     for (; k < end; ++k) {
       const Stump& s = stumps_[k];
-      float v = 0;
-      for (int i = 0; i < s.count; ++i) {
-        const Rect& r = s.rects[static_cast<std::size_t>(i)];
-        // (bottom-right - bottom-left) - (top-right - top-left): no step leaves int32.
-        const std::int32_t area_sum = (base[r.corner[3]] - base[r.corner[2]]) - (base[r.corner[1]] - base[r.corner[0]]);
-        v += r.weight * static_cast<float>(area_sum);
-      }
+      // (bottom-right - bottom-left) - (top-right - top-left): no step leaves int32.
+      const auto rect_sum = [base](const Rect& r) {
+        return static_cast<float>((base[r.corner[3]] - base[r.corner[2]]) - (base[r.corner[1]] - base[r.corner[0]]));
+      };
+      // Haar features have two rectangles or three (a missing one weighs 0): no loop.
+      float v = s.rects[0].weight * rect_sum(s.rects[0]) + s.rects[1].weight * rect_sum(s.rects[1]);
+      if (s.count == 3) v += s.rects[2].weight * rect_sum(s.rects[2]);
       sum += v * norm < s.threshold ? s.left : s.right;
     }
     if (sum < threshold) return passed;

@@ -60,10 +60,12 @@ void scan_band(const Cascade& c, std::optional<CompiledCascade>& compiled, const
     const float* flatness = contrast.data();
     long flat = 0;
     for (int x = 0; x < columns; x += step) {
-      if (flatness[x] < flat_below) {
-        ++flat;
-        continue;
-      }
+      // To the next window that is not clearly flat, in a loop of its own
+      // (no calls in it, so x stays in a register).
+      const int from = x;
+      while (x < columns && flatness[x] < flat_below) x += step;
+      flat += (x - from) / step;
+      if (x >= columns) break;
       const float norm = c.norm_factor(ii, {x, y});
       if (norm == 0) {
         ++flat;
