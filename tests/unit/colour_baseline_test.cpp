@@ -102,22 +102,29 @@ cv::Mat edge_on_robot(cv::RNG& rng, const cv::Scalar& marker) {
   return w + noise;
 }
 
-// Trains `t` on 40 windows of each team that `make` draws, then returns how
-// many of 20 more of each it classifies right.
-int right_of_40(TeamClassifier& t, cv::Mat (*make)(cv::RNG&, const cv::Scalar&), cv::RNG& rng) {
+// Trains `t` on `train` windows of each team that `make` draws (and as many
+// robots with no marker, "", that `no_marker` draws, if given), then
+// returns how many of `test` more of each it classifies right.
+int right_of(TeamClassifier& t, cv::Mat (*make)(cv::RNG&, const cv::Scalar&), cv::RNG& rng, int train = 40, int test = 20,
+             cv::Mat (*no_marker)(cv::RNG&) = nullptr) {
   std::vector<cv::Mat> windows;
   std::vector<std::string> teams;
-  for (int i = 0; i < 40; ++i) {
+  for (int i = 0; i < train; ++i) {
     windows.push_back(make(rng, kYellowMarker));
     teams.push_back("yellow");
     windows.push_back(make(rng, kBlueMarker));
     teams.push_back("blue");
+    if (no_marker) {
+      windows.push_back(no_marker(rng));
+      teams.push_back("");
+    }
   }
   t.train(windows, teams);
   int right = 0;
-  for (int i = 0; i < 20; ++i) {
+  for (int i = 0; i < test; ++i) {
     right += t.classify(make(rng, kYellowMarker)) == "yellow";
     right += t.classify(make(rng, kBlueMarker)) == "blue";
+    if (no_marker) right += t.classify(no_marker(rng)).empty();
   }
   return right;
 }
@@ -125,7 +132,7 @@ int right_of_40(TeamClassifier& t, cv::Mat (*make)(cv::RNG&, const cv::Scalar&),
 TEST(TeamClassifier, TellsTheMarkerColoursApartAndRoundTrips) {
   cv::RNG rng(7);
   TeamClassifier t;
-  EXPECT_EQ(right_of_40(t, robot_window, rng), 40);
+  EXPECT_EQ(right_of(t, robot_window, rng), 40);
   const auto p = std::filesystem::temp_directory_path() / ("percept-team-" + std::to_string(::getpid()) + ".yml.gz");
   t.save(p.string());
   TeamClassifier back;
@@ -140,7 +147,7 @@ TEST(TeamClassifier, TellsTheMarkerColoursApartAndRoundTrips) {
 TEST(TeamClassifier, AMarkerSeenEdgeOnBeatsAGoalBesideTheRobot) {
   cv::RNG rng(11);
   TeamClassifier t(TeamFeatures::kMarker);
-  EXPECT_GE(right_of_40(t, edge_on_robot, rng), 38);
+  EXPECT_GE(right_of(t, edge_on_robot, rng), 38);
   // The feature kind travels with the file.
   const auto p = std::filesystem::temp_directory_path() / ("percept-team-kind-" + std::to_string(::getpid()) + ".yml");
   t.save(p.string());
@@ -161,27 +168,10 @@ cv::Mat body_only(cv::RNG& rng) {
 
 TEST(TeamClassifier, SaysUnknownForARobotWithNoMarkerInView) {
   cv::RNG rng(13);
-  std::vector<cv::Mat> windows;
-  std::vector<std::string> teams;
-  for (int i = 0; i < 30; ++i) {
-    windows.push_back(robot_window(rng, kYellowMarker));
-    teams.push_back("yellow");
-    windows.push_back(robot_window(rng, kBlueMarker));
-    teams.push_back("blue");
-    windows.push_back(body_only(rng));
-    teams.push_back("");
-  }
   TeamClassifier t;
-  t.train(windows, teams);
+  EXPECT_GE(right_of(t, robot_window, rng, 30, 10, body_only), 29);
   EXPECT_TRUE(t.answers_unknown());
   EXPECT_EQ(t.teams(), (std::vector<std::string>{"blue", "yellow"})) << "\"\" is not a team";
-  int right = 0;
-  for (int i = 0; i < 10; ++i) {
-    right += t.classify(robot_window(rng, kYellowMarker)) == "yellow";
-    right += t.classify(robot_window(rng, kBlueMarker)) == "blue";
-    right += t.classify(body_only(rng)).empty();
-  }
-  EXPECT_GE(right, 29);
   const auto p = std::filesystem::temp_directory_path() / ("percept-team-unknown-" + std::to_string(::getpid()) + ".yml");
   t.save(p.string());
   TeamClassifier back;
