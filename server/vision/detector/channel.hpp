@@ -1,14 +1,15 @@
 #pragma once
 // The image channel a model's cascade works on (a setting per model,
-// train.channel): brightness for objects that differ from the carpet in it
-// (the robots' dark bodies), Cr for the orange ball (seed 000 works in
-// YCrCb; in Cr the ball is the one strongly red thing on a green field, it
-// stays a blob when motion-blurred, and the carpet is flat, so most windows
-// are rejected at once), Cb for the yellow and blue goals. Brightness comes
-// as grey (cv::COLOR_BGR2GRAY) or as YCrCb's Y, the same up to rounding
-// (one level, at 0.3 % of pixels) but free once the ball's Cr is made: the
-// robot model uses Y, which saved 0.18 ms a frame. cv::CascadeClassifier
-// loads the same cascade; feed it the same channel.
+// train.channel): grey for objects that differ from the carpet in
+// brightness (the robots' dark bodies), Cr for the orange ball (seed 000
+// works in YCrCb; in Cr the ball is the one strongly red thing on a green
+// field, it stays a blob when motion-blurred, and the carpet is flat, so
+// most windows are rejected at once), Cb for the yellow and blue goals.
+// YCrCb's Y is grey up to rounding (one level, at 0.3 % of pixels) and free
+// once the ball's Cr is made, but a robot cascade trained on Y came out a
+// stage short and at twice the false alarms of the grey one, so robots stay
+// on grey. cv::CascadeClassifier loads the same cascade; feed it the same
+// channel.
 
 #include <string>
 
