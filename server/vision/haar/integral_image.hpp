@@ -1,6 +1,8 @@
 #pragma once
 // IntegralImage: sums and squared sums of a single-channel 8-bit image over
-// any upright rectangle in constant time (one pass building both tables).
+// any upright rectangle in constant time (the sums by cv::integral, the
+// squared sums, which it has only in floating point, by a vectorised pass
+// of our own).
 
 #include <cstddef>
 #include <cstdint>
