@@ -8,7 +8,9 @@
 // (percept-sim writes it): with the head pose the detector searches only
 // where objects can stand (detect.ground_prior). Images without it are
 // grouped as "unknown" lux and searched whole.
+#include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -75,7 +77,7 @@ void print(const std::map<Row, eval::Tally>& tally, std::ostream& js) {
 
 void print_details(const std::map<Row, eval::Tally>& tally) {
   for (const auto& [key, t] : tally) {
-    if (key.lux != "all") continue;
+    if (key.lux != "all" || key.label.rfind("conf", 0) == 0) continue;  // the stages' rows; a confidence row repeats them
     std::printf("%s %s: found/must by box height:", key.label.c_str(), key.model.c_str());
     for (const auto& [edge, mf] : t.by_height) std::printf("  >=%d px %ld/%ld", edge, mf.second, mf.first);
     if (t.must_marker_seen < t.must || t.team_unknown > 0) {
@@ -114,7 +116,7 @@ int main(int argc, char** argv) {
   intrinsics.register_all(registry, "camera.");
   head.register_all(registry, "head.");
   cli::StandardOptions standard;
-  std::string command, dataset, models, classes, json, misses, draw, train, kernels = "linear,rbf,sigmoid,poly3";
+  std::string command, dataset, models, classes, json, misses, draw, train, kernels = "linear,rbf,sigmoid,poly3", confidences;
   bool compare = false;
   std::uint32_t colour_images = 200;
   registry.add("colour.train_images", &colour_images, "colour: training images sampled for pixels");
@@ -125,6 +127,9 @@ int main(int argc, char** argv) {
       ("models", po::value(&models)->value_name("DIR"), "model folder (one sub-folder per model)")
       ("classes", po::value(&classes)->default_value("ball,robot,goal"), "comma-separated models to evaluate")
       ("compare-svm", po::bool_switch(&compare), "also score the cascade alone, without its SVM stage, on the same frames")
+      ("confidences", po::value(&confidences)->value_name("LIST"),
+       "detection: also score only the detections at least this sure, for each of these (e.g. 0.6,0.7,0.8): "
+       "recall against false alarms, to choose vision.min_confidence")
       ("train", po::value(&train)->value_name("DIR"), "colour: the dataset to train the baseline on")
       ("kernels", po::value(&kernels)->default_value(kernels), "colour: SVM kernels to compare (linear, rbf, sigmoid, poly3)")
       ("errors", po::value(&misses)->value_name("FILE"), "detection: write each missed object, false alarm and robot of the wrong team (image, model, lux, box) as CSV")
@@ -159,6 +164,11 @@ int main(int argc, char** argv) {
     std::map<Row, eval::Tally> tally;
     std::vector<std::pair<std::string, bool>> variants{{"cascade+svm", true}};
     if (compare) variants.emplace_back("cascade", false);
+    std::vector<double> sweep;
+    for (const auto& c : settings::split_list(confidences)) {
+      sweep.push_back(std::stod(c));
+      if (!(sweep.back() >= 0 && sweep.back() <= 1)) throw std::invalid_argument("--confidences: " + c + " is not in 0..1");
+    }
     long n = 0;
     std::ofstream miss_csv;
     if (!misses.empty()) {
@@ -180,6 +190,19 @@ int main(int argc, char** argv) {
         o.svm_stage = svm;
         std::vector<vision::ModelStats> stats;
         const auto dets = detector.detect(bgr, o, pose ? &*pose : nullptr, &stats);
+        if (svm) {
+          for (const double c : sweep) {  // the same detections, the less sure dropped (as DetectOptions::min_confidence)
+            std::vector<vision::Detection> sure;
+            std::copy_if(dets.begin(), dets.end(), std::back_inserter(sure), [c](const auto& d) { return d.confidence >= c; });
+            char row[32];
+            std::snprintf(row, sizeof row, "conf>=%.2f", c);
+            for (std::size_t m = 0; m < detector.models().size(); ++m) {
+              const auto& info = detector.models()[m].info;
+              eval::score(info, img.objects, sure, stats[m], tally[{row, info.cls, lux}]);
+              eval::score(info, img.objects, sure, stats[m], tally[{row, info.cls, "all"}]);
+            }
+          }
+        }
         for (std::size_t m = 0; m < detector.models().size(); ++m) {
           const auto& info = detector.models()[m].info;
           eval::score(info, img.objects, dets, stats[m], tally[{label, info.cls, lux}]);

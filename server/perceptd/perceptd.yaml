@@ -169,3 +169,5 @@ vision:
   ground_prior: true
   # box heights allowed off the ground prior (fraction); 0: each model's own, its training objects' size spread plus half a scale step [number, default 0]
   prior_tolerance: 0
+  # report only detections at least this sure (0..1; the SVM stage's own threshold is 0.5, so up to 0.5 nothing changes): fewer false alarms, fewer objects found (percept-eval --confidences shows both) [number, default 0]
+  min_confidence: 0

@@ -1,6 +1,8 @@
 #include "perceptd/vision_stage.hpp"
 
 #include <chrono>
+#include <stdexcept>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -21,6 +23,9 @@ void VisionConfig::register_all(settings::Registry& r) {
   r.add("vision.prior_tolerance", &prior_tolerance,
         "box heights allowed off the ground prior (fraction); 0: each model's own, its training objects' size spread "
         "plus half a scale step");
+  r.add("vision.min_confidence", &min_confidence,
+        "report only detections at least this sure (0..1; the SVM stage's own threshold is 0.5, so up to 0.5 nothing "
+        "changes): fewer false alarms, fewer objects found (percept-eval --confidences shows both)");
 }
 
 VisionStage::VisionStage(const VisionConfig& c, const camera::Intrinsics& k, const camera::HeadGeometry& head)
@@ -31,6 +36,10 @@ VisionStage::VisionStage(const VisionConfig& c, const camera::Intrinsics& k, con
   options_.scan.min_neighbors = static_cast<int>(c.min_neighbors);
   options_.ground_prior = c.ground_prior;
   options_.prior_tolerance = c.prior_tolerance;
+  if (!(c.min_confidence >= 0 && c.min_confidence <= 1)) {
+    throw std::invalid_argument("vision.min_confidence must be in 0..1, not " + std::to_string(c.min_confidence));
+  }
+  options_.min_confidence = c.min_confidence;
 }
 
 v1::Frame VisionStage::process(const capture::CameraFrame& f, std::optional<std::pair<double, double>> head) const {

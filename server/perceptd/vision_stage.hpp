@@ -30,6 +30,7 @@ struct VisionConfig {
   std::uint32_t min_neighbors = 1;
   bool ground_prior = true;
   double prior_tolerance = 0;  // 0: each model's own
+  double min_confidence = 0;
 
   void register_all(settings::Registry& registry);
 };

@@ -23,7 +23,8 @@ add_executable(percept_unit_tests
   box_refine_test.cpp
   colour_baseline_test.cpp
   detection_eval_test.cpp
-  area_resize_test.cpp)
+  area_resize_test.cpp
+  detector_test.cpp)
 target_link_libraries(percept_unit_tests PRIVATE
   percept_sexp percept_frame_text percept_delimited percept_settings percept_testsupport
   percept_service percept_link percept_firmware_logic percept_ir_model percept_camera percept_render percept_haar percept_dataset percept_detector percept_colour percept_eval_scoring percept_opencv GTest::gtest_main GTest::gmock percept_warnings)

@@ -207,6 +207,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       }
       d.centroid = {d.box.x + d.box.width / 2.0, d.box.y + d.box.height / 2.0};
       d.confidence = o.svm_stage ? SvmStage::confidence(scores[i]) : 0.5;
+      if (d.confidence < o.min_confidence) continue;
       if (m.team) d.team = m.team->classify(shrunk_window(bgr, kept[i], {TeamClassifier::kReaderPx, TeamClassifier::kReaderPx}));
       out.push_back(d);
     }

@@ -90,6 +90,9 @@ struct DetectOptions {
   // own, its size spread plus half a scale step (sqrt(scale_factor) - 1).
   double prior_tolerance = 0;
   bool svm_stage = true;      // false: the cascade alone (to compare)
+  // Detections less sure than this are dropped (0..1; the SVM stage's own
+  // threshold gives 0.5, so up to 0.5 it changes nothing).
+  double min_confidence = 0;
 };
 
 // Detections [first, end) of one model become one per team: the union of
