@@ -59,6 +59,9 @@ TEST(IntegralImage, SumsMatchBruteForce) {
     ASSERT_DOUBLE_EQ(wide.squared_sum(r), cv::sum(sq.mul(sq))[0]);
   }
   EXPECT_THROW(IntegralImage(inner, 61), std::invalid_argument) << "a stride shorter than a row and its border";
+  const IntegralImage none(cv::Mat(0, 5, CV_8UC1));
+  EXPECT_EQ(none.size(), cv::Size(5, 0));
+  EXPECT_EQ(none.sum(cv::Rect(0, 0, 5, 0)), 0);
 }
 
 TEST(HaarFeature, ValuesMatchBruteForceSumsOfTheWeightedRectangles) {

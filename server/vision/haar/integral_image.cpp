@@ -24,6 +24,11 @@ void IntegralImage::assign(const cv::Mat& gray8, int stride) {
   // The sums by OpenCV's vectorised integral, written straight into the
   // table (a header on it of the image's size + 1, so integral's create
   // keeps it); the squares, which OpenCV would sum in floating point, here.
+  if (gray8.empty()) {  // cv::integral refuses it: the tables' one row of zeros
+    std::fill(sum_.begin(), sum_.end(), 0);
+    std::fill(sqsum_.begin(), sqsum_.end(), 0u);
+    return;
+  }
   cv::Mat sums(rows_ + 1, cols_ + 1, CV_32S, sum_.data(), static_cast<std::size_t>(stride_) * sizeof(std::int32_t));
   cv::integral(gray8, sums, CV_32S);
   CV_Assert(sums.data == reinterpret_cast<uchar*>(sum_.data()));
