@@ -6,6 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -79,6 +80,13 @@ void team(benchmark::State& state, const std::string& model) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0) {
+      std::printf("usage: svm_stage_bench [--models DIR (models)] [Google Benchmark flags, below]\n"
+                  "Times the SVM stage's features and decision and the team classifier, per model, on one core.\n\n");
+      break;
+    }
+  }
   if (argc > 2 && std::strcmp(argv[1], "--models") == 0) {
     models_dir = argv[2];
     argv[2] = argv[0];
