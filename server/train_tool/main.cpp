@@ -172,11 +172,10 @@ void train_team(const train::TrainingSet& set, const TrainSettings& s, const std
   std::vector<cv::Mat> windows;
   std::vector<std::string> names;
   for (std::size_t i = 0; i < set.teams.size(); ++i) {
-    if (set.teams[i].empty()) continue;
-    const int px = set.marker_px[i];
-    if (px > 0 && px < vision::kMinMarkerPixels) continue;
+    const bool seen = vision::team_visible(set.teams[i], set.marker_px[i]);
+    if (!seen && !(set.marker_px[i] == 0 && !set.teams[i].empty())) continue;
     windows.push_back(set.colour_positives[i]);
-    names.push_back(px == 0 ? std::string() : set.teams[i]);
+    names.push_back(seen ? set.teams[i] : std::string());
   }
   vision::TeamClassifier team(s.team_colour == "object" ? vision::TeamFeatures::kObject : vision::TeamFeatures::kMarker,
                               s.margin);

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include <opencv2/imgproc.hpp>
 
 #include "vision/detector/box_refine.hpp"
@@ -8,15 +10,27 @@
 namespace percept::vision {
 namespace {
 
-// A bright disc (the ball in Cr) on a darker, noisy floor.
-cv::Mat scene(cv::Point centre, int radius) {
-  cv::Mat img(120, 160, CV_8UC1, cv::Scalar(100));
-  cv::RNG rng(7);
+// A noisy floor, grey level 100..109.
+cv::Mat floor_image(cv::Size size, std::uint64_t seed) {
+  cv::Mat img(size, CV_8UC1, cv::Scalar(100));
   cv::Mat noise(img.size(), CV_8UC1);
-  rng.fill(noise, cv::RNG::UNIFORM, 0, 10);
-  img += noise;
+  cv::RNG(seed).fill(noise, cv::RNG::UNIFORM, 0, 10);
+  return img + noise;
+}
+
+// A bright disc (the ball in Cr) on it.
+cv::Mat scene(cv::Point centre, int radius) {
+  cv::Mat img = floor_image({160, 120}, 7);
   cv::circle(img, centre, radius, cv::Scalar(180), cv::FILLED);
   return img;
+}
+
+// Each of r's corners within `tolerance` px of want's.
+void expect_corners_near(const cv::Rect& r, const cv::Rect& want, int tolerance) {
+  EXPECT_NEAR(r.x, want.x, tolerance) << r << " against " << want;
+  EXPECT_NEAR(r.y, want.y, tolerance) << r << " against " << want;
+  EXPECT_NEAR(r.br().x, want.br().x, tolerance) << r << " against " << want;
+  EXPECT_NEAR(r.br().y, want.br().y, tolerance) << r << " against " << want;
 }
 
 TEST(RefineBlob, TheDiscsOwnBoxReplacesAnOffAndTooSmallWindowBox) {
@@ -42,17 +56,12 @@ TEST(RefineBlob, ADarkBodyCutByTheTopEdgeGivesItsVisiblePart) {
 }
 
 TEST(RefineBlob, ALargeWindowIsReadHalvedAndItsBoxComesBackWithinAPixelOrTwo) {
-  cv::Mat img(480, 640, CV_8UC1, cv::Scalar(100));
-  cv::Mat noise(img.size(), CV_8UC1);
-  cv::RNG(9).fill(noise, cv::RNG::UNIFORM, 0, 10);
-  img += noise;
-  cv::rectangle(img, cv::Rect(101, 83, 257, 291), cv::Scalar(30), cv::FILLED);  // a robot seen close
+  cv::Mat img = floor_image({640, 480}, 9);
+  const cv::Rect body(101, 83, 257, 291);  // a robot seen close
+  cv::rectangle(img, body, cv::Scalar(30), cv::FILLED);
   const auto r = refine_blob(img, cv::Rect(60, 40, 340, 340), cv::Rect(90, 70, 280, 300), true);
   ASSERT_TRUE(r);
-  EXPECT_NEAR(r->x, 101, 2);
-  EXPECT_NEAR(r->y, 83, 2);
-  EXPECT_NEAR(r->br().x, 358, 2);
-  EXPECT_NEAR(r->br().y, 374, 2);
+  expect_corners_near(*r, body, 2);
 }
 
 TEST(RefineBlob, AWindowAtTheImageEdgeGivesTheVisiblePart) {
@@ -91,10 +100,7 @@ TEST(RefineColour, TheGoalsColouredPartsGiveItsBox) {
   const cv::Mat cb = goal_scene();
   const auto r = refine_colour(cb, cv::Rect(30, 20, 150, 60));
   ASSERT_TRUE(r);
-  EXPECT_NEAR(r->x, 40, 1);
-  EXPECT_NEAR(r->y, 40, 1);
-  EXPECT_NEAR(r->br().x, 160, 1);
-  EXPECT_NEAR(r->br().y, 76, 1);
+  expect_corners_near(*r, cv::Rect(40, 40, 120, 36), 1);
 }
 
 TEST(RefineColour, AWindowOnPartOfTheGoalGrowsToTheWholeGoalPastTheRobotInFront) {

@@ -58,7 +58,9 @@ VocImage read_annotation(const fs::path& xml, const fs::path& root) {
 
 }  // namespace
 
-bool team_visible(const VocObject& o) { return !o.team.empty() && (o.marker_px < 0 || o.marker_px >= kMinMarkerPixels); }
+bool team_visible(const std::string& team, int marker_px) {
+  return !team.empty() && (marker_px < 0 || marker_px >= kMinMarkerPixels);
+}
 
 std::vector<VocImage> read_voc(const std::string& root_dir, const std::string& image_set) {
   const fs::path root(root_dir);

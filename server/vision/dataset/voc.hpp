@@ -26,7 +26,8 @@ struct VocObject {
 // and its marker shows in at least kMinMarkerPixels pixels (or the
 // annotation does not count them: a labelling tool's team is taken as seen).
 constexpr int kMinMarkerPixels = 12;
-bool team_visible(const VocObject& o);
+bool team_visible(const std::string& team, int marker_px);
+inline bool team_visible(const VocObject& o) { return team_visible(o.team, o.marker_px); }
 
 struct VocImage {
   std::string image_path;

@@ -35,6 +35,11 @@ struct Shrunk {
   int factor = 1;    // image px per shrunk px
   cv::Rect to_image(const cv::Rect& r) const { return {r.x * factor + origin.x, r.y * factor + origin.y, r.width * factor, r.height * factor}; }
   cv::Point to_shrunk(cv::Point p) const { return {(p.x - origin.x) / factor, (p.y - origin.y) / factor}; }
+  // At least a pixel each way, inside the shrunk pixels.
+  cv::Rect to_shrunk(const cv::Rect& r) const {
+    return cv::Rect(to_shrunk(r.tl()), cv::Size(std::max(1, r.width / factor), std::max(1, r.height / factor))) &
+           cv::Rect({0, 0}, pixels.size());
+  }
 };
 
 Shrunk shrunk_part(const cv::Mat& channel, const cv::Rect& roi) {
@@ -72,8 +77,7 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
   const cv::Rect all({0, 0}, px.size());
   int best = 0;
   if (all.contains(centre)) best = labels.at<int>(centre);
-  const cv::Point box_tl = part.to_shrunk(box.tl());
-  const cv::Rect box_in_part = cv::Rect(box_tl, cv::Size(std::max(1, box.width / part.factor), std::max(1, box.height / part.factor))) & all;
+  const cv::Rect box_in_part = part.to_shrunk(box);
   if (best == 0) {  // the centre is background: the largest bright region over the box
     int area = 0;
     for (int i = 1; i < n; ++i) {
@@ -118,23 +122,19 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
   // colour (half-way from the split to the colour's mean: the carpet, near
   // the split in bright light, must not join) that the box touches, over
   // the whole image at a quarter of its size, extend it.
-  constexpr int kShrink = 4;
-  cv::Mat small, colour;
-  area_resize(chroma, small, {chroma.cols / kShrink, chroma.rows / kShrink});
+  Shrunk quarter;
+  quarter.factor = 4;
+  area_resize(chroma, quarter.pixels, {chroma.cols / quarter.factor, chroma.rows / quarter.factor});
+  cv::Mat colour;
   const double clearly = (split + (high_is_colour ? mean_high : mean_low)) / 2;
-  cv::threshold(small, colour, clearly, 255, high_is_colour ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV);
+  cv::threshold(quarter.pixels, colour, clearly, 255, high_is_colour ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV);
   const int m = cv::connectedComponentsWithStats(colour, labels, stats, centroids, 8, CV_32S);
-  const cv::Rect touched = cv::Rect(box.x / kShrink, box.y / kShrink, std::max(1, box.width / kShrink), std::max(1, box.height / kShrink)) &
-                           cv::Rect({0, 0}, small.size());
+  const cv::Rect touched = quarter.to_shrunk(box);
   std::vector<bool> touches(static_cast<std::size_t>(m), false);
   for (int r = touched.y; r < touched.br().y; ++r) {
     for (int col = touched.x; col < touched.br().x; ++col) touches[static_cast<std::size_t>(labels.at<int>(r, col))] = true;
   }
-  const auto grow = [&](int i) {
-    const cv::Rect region = component_box(stats, i);
-    const cv::Rect grown(region.x * kShrink, region.y * kShrink, region.width * kShrink, region.height * kShrink);
-    box |= grown & cv::Rect({0, 0}, chroma.size());
-  };
+  const auto grow = [&](int i) { box |= quarter.to_image(component_box(stats, i)) & cv::Rect({0, 0}, chroma.size()); };
   int touched_area = 0;
   for (int i = 1; i < m; ++i) {
     if (!touches[static_cast<std::size_t>(i)]) continue;
@@ -149,9 +149,9 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
   const cv::Rect rows = box;
   for (int i = 1; i < m; ++i) {
     if (touches[static_cast<std::size_t>(i)] || stats.at<int>(i, cv::CC_STAT_AREA) * 4 < touched_area) continue;
-    const cv::Rect region = component_box(stats, i);
-    const int top = std::max(region.y * kShrink, rows.y), bottom = std::min((region.y + region.height) * kShrink, rows.br().y);
-    if ((bottom - top) * 3 >= std::min(region.height * kShrink, rows.height)) grow(i);
+    const cv::Rect region = quarter.to_image(component_box(stats, i));
+    const int top = std::max(region.y, rows.y), bottom = std::min(region.br().y, rows.br().y);
+    if ((bottom - top) * 3 >= std::min(region.height, rows.height)) grow(i);
   }
   return box;
 }
