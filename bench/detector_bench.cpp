@@ -111,7 +111,8 @@ int main(int argc, char** argv) {
     return b;
   };
   std::vector<vision::ModelStats> stats;
-  std::map<std::string, std::array<double, 5>> parts;  // per model, ms: scan, SVM stage, ground prior, channel, after
+  // per model, ms: scan (resizing, integral tables, windows), SVM stage, ground prior, channel, after
+  std::map<std::string, std::array<double, 8>> parts;
   for (int rep = 0; rep < reps; ++rep) {  // interleaved, so all sides see the same machine
     for (std::size_t i = 0; i < shots.size(); ++i) {
       const cv::Mat& img = shots[i].image;
@@ -121,10 +122,13 @@ int main(int argc, char** argv) {
       for (const auto& st : stats) {
         auto& p = parts[st.cls];
         p[0] += st.cascade_ms - st.prior_ms - st.channel_ms;
-        p[1] += st.svm_ms;
-        p[2] += st.prior_ms;
-        p[3] += st.channel_ms;
-        p[4] += st.post_ms;
+        p[1] += st.scan.resize_ms;
+        p[2] += st.scan.integral_ms;
+        p[3] += st.scan.windows_ms;
+        p[4] += st.svm_ms;
+        p[5] += st.prior_ms;
+        p[6] += st.channel_ms;
+        p[7] += st.post_ms;
       }
       if (ours_only) {
         ours.seconds += std::chrono::duration<double>(t1 - t0).count();
@@ -162,10 +166,15 @@ int main(int argc, char** argv) {
     std::printf("%-30s %10.2f %11.1f%%\n", s->name, 1000 * s->seconds / n, 100.0 * s->found / std::max(1, s->must));
   }
   double model_ms = 0;
-  std::printf("ours, per model and frame (ms): scan, SVM stage, ground prior, channel conversion, after the SVM (refinement, team)\n");
+  std::printf("ours, per model and frame (ms): scan (of it: resizing, integral tables, windows), SVM stage, ground prior,\n"
+              "channel conversion, after the SVM (refinement, team)\n");
+  std::printf("  %-6s %6s %6s %6s %6s %6s %6s %6s %6s\n", "model", "scan", "resize", "tables", "windows", "SVM", "prior", "channel",
+              "after");
   for (const auto& [cls, p] : parts) {
-    std::printf("  %-6s %6.2f %6.2f %6.2f %6.2f %6.2f\n", cls.c_str(), p[0] / n, p[1] / n, p[2] / n, p[3] / n, p[4] / n);
-    for (double v : p) model_ms += v / n;
+    std::printf("  %-6s", cls.c_str());
+    for (double v : p) std::printf(" %6.2f", v / n);
+    std::printf("\n");
+    for (const std::size_t k : {0, 4, 5, 6, 7}) model_ms += p[k] / n;
   }
   std::printf("  the rest (outside the models' loop): %.2f\n", 1000 * ours.seconds / n - model_ms);
   if (ours_only) return 0;

@@ -1,9 +1,9 @@
 #include "vision/detector/channel.hpp"
 
-
 #include <opencv2/imgproc.hpp>
 
 #include "settings/choice.hpp"
+#include "vision/detector/colour_planes.hpp"
 
 namespace percept::vision {
 
@@ -19,21 +19,21 @@ cv::Mat channel_of(const cv::Mat& bgr, Channel c) {
 
 void FrameChannels::reset(const cv::Mat& bgr) {
   bgr_ = bgr;
-  have_grey_ = have_ycc_ = false;
+  have_planes_ = have_y_ = false;
 }
 
 const cv::Mat& FrameChannels::get(Channel c) {
-  if (c == Channel::kGrey) {
-    if (!have_grey_) cv::cvtColor(bgr_, grey_, cv::COLOR_BGR2GRAY);
-    have_grey_ = true;
-    return grey_;
+  if (c == Channel::kY) {
+    if (!have_y_) {
+      cv::cvtColor(bgr_, ycc_, cv::COLOR_BGR2YCrCb);
+      cv::extractChannel(ycc_, y_, 0);
+    }
+    have_y_ = true;
+    return y_;
   }
-  if (!have_ycc_) {
-    cv::cvtColor(bgr_, ycc_, cv::COLOR_BGR2YCrCb);
-    cv::split(ycc_, planes_);
-    have_ycc_ = true;
-  }
-  return planes_[c == Channel::kY ? 0 : c == Channel::kCr ? 1 : 2];
+  if (!have_planes_) colour_planes(bgr_, grey_, cr_, cb_);
+  have_planes_ = true;
+  return c == Channel::kGrey ? grey_ : c == Channel::kCr ? cr_ : cb_;
 }
 
 }  // namespace percept::vision

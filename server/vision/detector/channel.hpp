@@ -22,11 +22,12 @@ Channel parse_channel(const std::string& name);  // grey | y | cr | cb; throws s
 // CV_8UC1.
 cv::Mat channel_of(const cv::Mat& bgr, Channel c);
 
-// The channels of one frame, each converted on first use: Y, Cr and Cb
-// come from one YCrCb conversion split into its planes (the ball's model
-// wants Cr and the goal's Cb of the same frame). One FrameChannels kept
-// from frame to frame (reset) converts into the same buffers: fresh ones
-// for every 640x480 frame cost as much in page faults as the conversions.
+// The channels of one frame, converted on first use: grey, Cr and Cb
+// together, in one pass (colour_planes; the ball's model wants Cr, the
+// goal's Cb and the robot's grey of the same frame), Y on its own. One
+// FrameChannels kept from frame to frame (reset) converts into the same
+// buffers: fresh ones for every 640x480 frame cost as much in page faults
+// as the conversions.
 class FrameChannels {
  public:
   FrameChannels() = default;
@@ -37,8 +38,8 @@ class FrameChannels {
 
  private:
   cv::Mat bgr_;
-  cv::Mat grey_, ycc_, planes_[3];
-  bool have_grey_ = false, have_ycc_ = false;
+  cv::Mat grey_, cr_, cb_, ycc_, y_;
+  bool have_planes_ = false, have_y_ = false;
 };
 
 }  // namespace percept::vision

@@ -1,0 +1,84 @@
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vision/detector/channel.hpp"
+#include "vision/detector/colour_planes.hpp"
+
+namespace percept::vision {
+namespace {
+
+struct Reference {
+  cv::Mat grey, y, cr, cb;
+};
+Reference by_opencv(const cv::Mat& bgr) {
+  Reference r;
+  cv::cvtColor(bgr, r.grey, cv::COLOR_BGR2GRAY);
+  cv::Mat ycc;
+  cv::cvtColor(bgr, ycc, cv::COLOR_BGR2YCrCb);
+  cv::extractChannel(ycc, r.y, 0);
+  cv::extractChannel(ycc, r.cr, 1);
+  cv::extractChannel(ycc, r.cb, 2);
+  return r;
+}
+
+int differing(const cv::Mat& a, const cv::Mat& b) {
+  EXPECT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.type(), CV_8UC1);
+  return a.size() == b.size() ? cv::countNonZero(a != b) : -1;
+}
+
+TEST(ColourPlanes, EqualOpenCVsConversionsForEveryColour) {
+  // 4096 x 4096 pixels: each of the 2^24 colours once.
+  cv::Mat bgr(4096, 4096, CV_8UC3);
+  auto* p = bgr.ptr<std::uint8_t>();
+  for (int i = 0; i < (1 << 24); ++i) {
+    p[3 * i] = static_cast<std::uint8_t>(i);
+    p[3 * i + 1] = static_cast<std::uint8_t>(i >> 8);
+    p[3 * i + 2] = static_cast<std::uint8_t>(i >> 16);
+  }
+  cv::Mat grey, cr, cb;
+  colour_planes(bgr, grey, cr, cb);
+  const Reference want = by_opencv(bgr);
+  EXPECT_EQ(differing(grey, want.grey), 0);
+  EXPECT_EQ(differing(cr, want.cr), 0);
+  EXPECT_EQ(differing(cb, want.cb), 0);
+  RecordProperty("vectorised", colour_planes_vectorised() ? "avx2" : "opencv");
+}
+
+TEST(ColourPlanes, ARegionOfOddWidthKeepsItsRowsApart) {
+  // Widths that leave a remainder after the 16-pixel steps, rows that do
+  // not follow each other in memory, and the frame's own size.
+  cv::Mat frame(480, 640, CV_8UC3);
+  cv::randu(frame, 0, 256);
+  for (const cv::Rect r : {cv::Rect(3, 5, 37, 11), cv::Rect(0, 0, 15, 4), cv::Rect(17, 100, 1, 9), cv::Rect(0, 0, 640, 480)}) {
+    const cv::Mat part = frame(r);
+    cv::Mat grey, cr, cb;
+    colour_planes(part, grey, cr, cb);
+    const Reference want = by_opencv(part.clone());
+    EXPECT_EQ(differing(grey, want.grey), 0) << r;
+    EXPECT_EQ(differing(cr, want.cr), 0) << r;
+    EXPECT_EQ(differing(cb, want.cb), 0) << r;
+  }
+}
+
+TEST(FrameChannels, GivesEachChannelOfTheFrameItWasLastGiven) {
+  cv::Mat first(48, 64, CV_8UC3), second(30, 50, CV_8UC3);
+  cv::randu(first, 0, 256);
+  cv::randu(second, 0, 256);
+  FrameChannels channels(first);
+  const Reference a = by_opencv(first);
+  EXPECT_EQ(differing(channels.get(Channel::kCr), a.cr), 0);
+  EXPECT_EQ(differing(channels.get(Channel::kGrey), a.grey), 0);
+  EXPECT_EQ(differing(channels.get(Channel::kY), a.y), 0);
+  EXPECT_EQ(differing(channels.get(Channel::kCb), a.cb), 0);
+  channels.reset(second);
+  const Reference b = by_opencv(second);
+  EXPECT_EQ(differing(channels.get(Channel::kY), b.y), 0);
+  EXPECT_EQ(differing(channels.get(Channel::kCb), b.cb), 0);
+  EXPECT_EQ(differing(channels.get(Channel::kGrey), b.grey), 0);
+  EXPECT_EQ(differing(channel_of(second, Channel::kCr), b.cr), 0);
+}
+
+}  // namespace
+}  // namespace percept::vision
