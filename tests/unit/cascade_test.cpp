@@ -118,6 +118,40 @@ TEST(Cascade, OurXmlLoadsInOpenCvAndMakesTheSameDecisions) {
   EXPECT_GT(total_accepted, 20) << "the comparison must cover accepted windows too";
 }
 
+TEST(CompiledCascade, BlocksOfWindowsGetEachWindowsOwnDecision) {
+  // Every block a scan can ask for (step 1 and 2, 1 to kBlock windows, up
+  // to the row's last window) on both paths, against Cascade's decision
+  // for each window on its own. Thresholds are lowered so that windows
+  // pass the first stages and the lockstep runs past them.
+  int decided[3] = {0, 0, 0};  // flat, rejected, accepted
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    Cascade c = random_cascade(seed);
+    for (Stage& st : c.stages) st.threshold = -1.2f;
+    const cv::Mat img = test_image(seed * 31);
+    const IntegralImage ii(img, img.cols + 9);
+    const CompiledCascade lockstep(c, ii.stride()), one_by_one(c, ii.stride(), false);
+    const int columns = img.cols - c.window.width + 1;
+    for (int y = 0; y + c.window.height <= img.rows; y += 3) {
+      for (const int step : {1, 2}) {
+        for (int count = 1; count <= CompiledCascade::kBlock; ++count) {
+          for (int x = 0; x + step * (count - 1) < columns; x += 5) {
+            int a[CompiledCascade::kBlock], b[CompiledCascade::kBlock];
+            lockstep.stages_passed_block(ii, {x, y}, step, count, a);
+            one_by_one.stages_passed_block(ii, {x, y}, step, count, b);
+            for (int j = 0; j < count; ++j) {
+              const int want = c.stages_passed(ii, {x + step * j, y});
+              ASSERT_EQ(a[j], want) << "lockstep, step " << step << " count " << count << " at " << x + step * j << "," << y;
+              ASSERT_EQ(b[j], want) << "one by one, step " << step << " count " << count << " at " << x + step * j << "," << y;
+              ++decided[want < 0 ? 0 : want < static_cast<int>(c.stages.size()) ? 1 : 2];
+            }
+          }
+        }
+      }
+    }
+  }
+  for (const int n : decided) EXPECT_GT(n, 1000) << "flat, rejected and accepted windows must all be covered";
+}
+
 TEST(CascadeXml, BadFilesGiveErrorsNamingTheFile) {
   const std::string missing = temp_path("missing.xml");
   try {

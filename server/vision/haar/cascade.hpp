@@ -44,9 +44,12 @@ struct Cascade {
   // every window, and most windows on a carpet are flat.
   float norm_factor(const IntegralImage& ii, cv::Point origin) const {
     const cv::Rect r(origin.x + 1, origin.y + 1, window.width - 2, window.height - 2);
-    const double area = r.area();
-    const double s = static_cast<double>(ii.sum(r));
-    const double nf = area * ii.squared_sum(r) - s * s;
+    return norm_factor_of(r.area(), static_cast<double>(ii.sum(r)), ii.squared_sum(r));
+  }
+  // The same from the inner rectangle's area, pixel sum and sum of squares
+  // (whole numbers), for evaluators that read the tables themselves.
+  static float norm_factor_of(double area, double sum, double squared_sum) {
+    const double nf = area * squared_sum - sum * sum;
     // Clearly flat: rejected without the square root (the exact test,
     // OpenCV's in float, is below).
     if (nf < 99.0 * area * area) return 0;

@@ -36,7 +36,8 @@ void scan_band(const Cascade& c, std::optional<CompiledCascade>& compiled, const
   // first, in single precision and in a loop the compiler vectorises. A
   // window it calls flat (contrast below 98 % of OpenCV's threshold, an
   // error of under 1 % of it) is flat in the exact test too; the others
-  // take the exact test in stages_passed, so the decisions are OpenCV's.
+  // take the exact test (stages_passed_block), so the decisions are
+  // OpenCV's.
   const int inner_w = c.window.width - 2, inner_h = c.window.height - 2, columns = band.cols - c.window.width + 1;
   const float area = static_cast<float>(inner_w * inner_h), flat_below = 98.0f * area * area;
   thread_local std::vector<float> contrast;
@@ -55,36 +56,42 @@ void scan_band(const Cascade& c, std::optional<CompiledCascade>& compiled, const
         out[x] = area * sq - sum * sum;
       }
     }
-    // Flat windows cost a load and a compare: their count is kept here
-    // and added once per row.
+    // Windows go to the cascade kBlock at a time (compiled_cascade.hpp);
+    // a block that is clearly flat throughout costs its compares. Flat
+    // windows are counted here and added once per row.
     const float* flatness = contrast.data();
+    constexpr int kBlock = CompiledCascade::kBlock;
     long flat = 0;
-    for (int x = 0; x < columns; x += step) {
-      // To the next window that is not clearly flat, in a loop of its own
-      // (no calls in it, so x stays in a register).
-      const int from = x;
-      while (x < columns && flatness[x] < flat_below) x += step;
-      flat += (x - from) / step;
-      if (x >= columns) break;
-      const float norm = c.norm_factor(ii, {x, y});
-      if (norm == 0) {
-        ++flat;
+    for (int x = 0; x < columns; x += kBlock * step) {
+      const int count = std::min(kBlock, (columns - x + step - 1) / step);
+      bool all_flat = true;
+      for (int j = 0; j < count; ++j) all_flat &= flatness[x + step * j] < flat_below;
+      if (all_flat) {
+        flat += count;
         continue;
       }
-      const int passed = compiled->stages_passed(ii, {x, y}, norm);
-      if (passed < static_cast<int>(c.stages.size())) {
-        if (stats) ++stats->rejected_at[static_cast<std::size_t>(passed)];
-        continue;
-      }
-      const cv::Rect r(origin.x + static_cast<int>(std::lround(x * s)), origin.y + static_cast<int>(std::lround(y * s)),
-                       win.width, win.height);
-      // Inside-only scans clip the rounding overshoot; windows allowed
-      // past the edge are returned whole (the caller pads them).
-      if (!pad_allowed) {
-        const cv::Rect inside = r & cv::Rect({0, 0}, original);
-        if (!inside.empty()) hits.push_back(inside);
-      } else {
-        hits.push_back(r);
+      int passed[kBlock];
+      compiled->stages_passed_block(ii, {x, y}, step, count, passed);
+      for (int j = 0; j < count; ++j) {
+        if (passed[j] < 0) {
+          ++flat;
+          continue;
+        }
+        if (passed[j] < static_cast<int>(c.stages.size())) {
+          if (stats) ++stats->rejected_at[static_cast<std::size_t>(passed[j])];
+          continue;
+        }
+        const int wx = x + step * j;
+        const cv::Rect r(origin.x + static_cast<int>(std::lround(wx * s)), origin.y + static_cast<int>(std::lround(y * s)),
+                         win.width, win.height);
+        // Inside-only scans clip the rounding overshoot; windows allowed
+        // past the edge are returned whole (the caller pads them).
+        if (!pad_allowed) {
+          const cv::Rect inside = r & cv::Rect({0, 0}, original);
+          if (!inside.empty()) hits.push_back(inside);
+        } else {
+          hits.push_back(r);
+        }
       }
     }
     if (stats) {

@@ -19,8 +19,8 @@ void IntegralImage::assign(const cv::Mat& gray8, int stride) {
   cols_ = gray8.cols;
   rows_ = gray8.rows;
   const auto cells = static_cast<std::size_t>(rows_ + 1) * static_cast<std::size_t>(stride_);
-  sum_.resize(cells);
-  sqsum_.resize(cells);
+  sum_.resize(cells + kSlack);
+  sqsum_.resize(cells + kSlack);
   // The sums by OpenCV's vectorised integral, written straight into the
   // table (a header on it of the image's size + 1, so integral's create
   // keeps it); the squares, which OpenCV would sum in floating point, here.

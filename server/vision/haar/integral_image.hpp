@@ -43,6 +43,9 @@ class IntegralImage {
   double stddev(const cv::Rect& r) const;
 
   cv::Size size() const { return {cols_, rows_}; }
+  // Entries after the tables' last row that may be read (not used): an
+  // evaluator of several windows at once reads past the last one's row.
+  static constexpr int kSlack = 32;
   int stride() const { return stride_; }
 
  private:
