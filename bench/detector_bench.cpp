@@ -27,7 +27,9 @@
 
 #include "render/renderer.hpp"
 #include "settings/list.hpp"
+#include "vision/detector/colour_planes.hpp"
 #include "vision/detector/detector.hpp"
+#include "vision/haar/compiled_cascade.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 #include "world/world_generator.hpp"
 
@@ -160,6 +162,8 @@ int main(int argc, char** argv) {
   }
   const double n = static_cast<double>(reps) * frames;
   std::printf("640x480, one core, models %s (%zu), %d frames\n", classes.c_str(), names.size(), frames);
+  std::printf("vector paths: colour planes %s, cascade windows %s\n", vision::colour_planes_vectorised() ? "AVX2" : "cvtColor",
+              vision::CompiledCascade(detector.models()[0].cascade, 64).vectorised() ? "AVX2 lockstep" : "one by one");
   std::printf("%-30s %10s %12s\n", "", "ms/frame", "ball recall");
   for (const Side* s : {&ours, &full, &cv}) {
     if (ours_only && s != &ours) continue;
