@@ -14,13 +14,13 @@ model: cascade+svm
 dataset: build/datasets/goal-train
 images: 2000
 positives: 1556
-training_seconds: 74.6914
+training_seconds: 56.7061
 stages_trained: 15
 features_used: 282
 svm_negatives: 2500
-svm_threshold: -1.00313
+svm_threshold: -0.77609
 svm_held_out_hit_rate: 1
-svm_held_out_false_alarm: 0.358
+svm_held_out_false_alarm: 0.234
 settings:
   train:
     voc_names: ""

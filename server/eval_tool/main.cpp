@@ -87,8 +87,9 @@ void print_details(const std::map<Row, eval::Tally>& tally) {
     const double n = static_cast<double>(std::max<long>(1, t.images));
     std::printf("\n  per frame: %.0f windows, rejected by stage:", static_cast<double>(t.windows) / n);
     for (long r : t.rejected_at) std::printf(" %.0f", static_cast<double>(r) / n);
-    std::printf("; %.1f accepted by the cascade, %.1f of them rejected by the SVM\n",
-                static_cast<double>(t.cascade_accepted) / n, static_cast<double>(t.svm_rejected) / n);
+    std::printf("; %.1f accepted by the cascade", static_cast<double>(t.cascade_accepted) / n);
+    if (t.edge_candidates > 0) std::printf(" and %.2f regions at the image's edge", static_cast<double>(t.edge_candidates) / n);
+    std::printf(", %.1f of them rejected by the SVM\n", static_cast<double>(t.svm_rejected) / n);
     std::printf("  cascade %.2f ms per frame: ground prior %.2f, channel %.2f, resizing %.2f, integral tables %.2f, "
                 "windows %.2f (%.2f Mpx of bands)\n",
                 t.cascade_ms / n, t.prior_ms / n, t.channel_ms / n, t.resize_ms / n, t.integral_ms / n, t.windows_ms / n,
@@ -110,6 +111,9 @@ int main(int argc, char** argv) {
   registry.add("scan.scale_factor", &scale_factor, "pyramid step");
   registry.add("scan.min_neighbors", &min_neighbors, "accepted windows a detection needs");
   registry.add("detect.ground_prior", &detect.ground_prior, "search each window size only where the floor allows it");
+  registry.add("detect.edge_regions", &detect.edge_regions,
+               "models refined by colour (goals) also give their SVM stage the large regions of their colour at the "
+               "image's edge (goals seen close)");
   registry.add("detect.prior_tolerance", &detect.prior_tolerance,
                "box heights allowed off the ground prior (fraction); 0: each model's own, its training objects' size spread "
                "plus half a scale step");

@@ -167,6 +167,8 @@ vision:
   min_neighbors: 1
   # search each window size only where an object on the floor has that size [boolean, default true]
   ground_prior: true
+  # models refined by colour (goals) also give their SVM stage the large regions of their colour at the image's edge (goals seen close, which no window of the cascade's shape holds) [boolean, default true]
+  edge_regions: true
   # box heights allowed off the ground prior (fraction); 0: each model's own, its training objects' size spread plus half a scale step [number, default 0]
   prior_tolerance: 0
   # report only detections at least this sure (0..1; the SVM stage's own threshold is 0.5, so up to 0.5 nothing changes): fewer false alarms, fewer objects found (percept-eval --confidences shows both) [number, default 0]

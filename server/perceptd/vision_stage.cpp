@@ -20,6 +20,9 @@ void VisionConfig::register_all(settings::Registry& r) {
   r.add("vision.scale_factor", &scale_factor, "step between window sizes");
   r.add("vision.min_neighbors", &min_neighbors, "accepted windows a detection needs");
   r.add("vision.ground_prior", &ground_prior, "search each window size only where an object on the floor has that size");
+  r.add("vision.edge_regions", &edge_regions,
+        "models refined by colour (goals) also give their SVM stage the large regions of their colour at the image's "
+        "edge (goals seen close, which no window of the cascade's shape holds)");
   r.add("vision.prior_tolerance", &prior_tolerance,
         "box heights allowed off the ground prior (fraction); 0: each model's own, its training objects' size spread "
         "plus half a scale step");
@@ -35,6 +38,7 @@ VisionStage::VisionStage(const VisionConfig& c, const camera::Intrinsics& k, con
   options_.scan.scale_factor = c.scale_factor;
   options_.scan.min_neighbors = static_cast<int>(c.min_neighbors);
   options_.ground_prior = c.ground_prior;
+  options_.edge_regions = c.edge_regions;
   options_.prior_tolerance = c.prior_tolerance;
   if (!(c.min_confidence >= 0 && c.min_confidence <= 1)) {
     throw std::invalid_argument("vision.min_confidence must be in 0..1, not " + std::to_string(c.min_confidence));

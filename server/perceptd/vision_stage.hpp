@@ -29,6 +29,7 @@ struct VisionConfig {
   double scale_factor = 1.15;
   std::uint32_t min_neighbors = 1;
   bool ground_prior = true;
+  bool edge_regions = true;
   double prior_tolerance = 0;  // 0: each model's own
   double min_confidence = 0;
 

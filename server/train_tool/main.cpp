@@ -29,6 +29,7 @@
 #include "train_tool/training_set.hpp"
 #include "version/version.hpp"
 #include "vision/dataset/voc.hpp"
+#include "vision/detector/edge_regions.hpp"
 #include "vision/detector/team_classifier.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 #include "vision/haar/cascade_xml.hpp"
@@ -140,7 +141,16 @@ CascadeWindows cascade_windows(const vision::Cascade& c, const train::TrainingSe
   for (std::size_t i = 0; i < ts.backgrounds.size(); ++i) {
     const cv::Mat colour = cv::imread(ts.image_paths[i], cv::IMREAD_COLOR);
     const cv::Rect image({0, 0}, colour.size());
-    for (const auto& w : vision::group_windows(vision::scan(c, ts.backgrounds[i].grey, raw), 1)) {
+    std::vector<cv::Rect> candidates = vision::group_windows(vision::scan(c, ts.backgrounds[i].grey, raw), 1);
+    // Models refined by colour also get the detector's candidates from
+    // regions at the image's edge (edge_regions.hpp): the SVM stage learns
+    // from those too, the goals among them and what is not a goal.
+    if (s.refine == "colour") {
+      const auto more = vision::edge_region_windows(ts.backgrounds[i].grey, vision::channel_of(colour, vision::Channel::kGrey),
+                                                    c.window, s.margin);
+      candidates.insert(candidates.end(), more.begin(), more.end());
+    }
+    for (const cv::Rect& w : candidates) {
       const cv::Rect box = vision::object_box(w, s.margin) & image;
       bool hit = false;
       for (const auto& a : ts.backgrounds[i].avoid) {

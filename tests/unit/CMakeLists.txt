@@ -25,6 +25,7 @@ add_executable(percept_unit_tests
   detection_eval_test.cpp
   area_resize_test.cpp
   colour_planes_test.cpp
+  edge_regions_test.cpp
   detector_test.cpp)
 target_link_libraries(percept_unit_tests PRIVATE
   percept_sexp percept_frame_text percept_delimited percept_settings percept_testsupport

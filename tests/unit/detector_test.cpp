@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <utility>
 
 #include "render/renderer.hpp"
+#include "vision/detector/channel.hpp"
 #include "vision/detector/detector.hpp"
+#include "vision/detector/edge_regions.hpp"
 
 namespace percept::vision {
 namespace {
@@ -27,6 +30,67 @@ TEST(Detector, MinConfidenceDropsTheLessSureDetectionsOnly) {
   EXPECT_EQ(detector.detect(frame.image, o, &pose).size(), 1u) << "up to 0.5 nothing changes";
   o.min_confidence = std::min(1.0, all[0].confidence + 1e-6);
   EXPECT_TRUE(detector.detect(frame.image, o, &pose).empty());
+}
+
+double iou(const cv::Rect& a, const cv::Rect& b) {
+  const double i = (a & b).area();
+  return i / (a.area() + b.area() - i);
+}
+
+// The shipped goal model, our robot in front of the blue goal (its mouth
+// 200 cm ahead of the centre spot) and nearer and nearer: the goal fills
+// the image's width, and at the steeper tilts the image's top edge cuts it
+// too. The cascade alone, searching where a whole goal would stand, finds
+// none of these; the regions at the image's edge find each one.
+TEST(Detector, AGoalSeenCloseIsFoundByItsRegionAtTheImagesEdge) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"goal"});
+  const sim::Renderer r({}, {}, sim::FieldSpec{});
+  for (const auto& [x_cm, tilt_deg] : {std::pair{120.0, 30.0}, {140.0, 40.0}, {160.0, 20.0}, {170.0, 40.0}}) {
+    sim::World w;
+    w.self.pose = {x_cm, 0, 0};
+    w.self.tilt_deg = tilt_deg;
+    w.ball.pos_cm = {-150, 100};  // behind us
+    const auto frame = r.render(w, {}, 1);
+    const auto goal =
+        std::find_if(frame.objects.begin(), frame.objects.end(), [](const auto& o) { return o.kind == sim::Kind::kGoal; });
+    ASSERT_NE(goal, frame.objects.end());
+    const Eigen::Isometry3d pose = r.head().camera_in_robot(w.self.pan_deg, w.self.tilt_deg);
+    DetectOptions o;
+    const auto found = detector.detect(frame.image, o, &pose);
+    ASSERT_EQ(found.size(), 1u) << "at " << x_cm << " cm, tilt " << tilt_deg;
+    EXPECT_EQ(found[0].team, "blue");
+    EXPECT_GT(iou(found[0].box, goal->box), 0.9) << found[0].box << " against " << goal->box;
+    o.edge_regions = false;
+    EXPECT_TRUE(detector.detect(frame.image, o, &pose).empty()) << "the cascade alone, at " << x_cm << " cm";
+  }
+}
+
+// A robot close in front, its blue marker a large region of the goals' Cb
+// at the image's top edge: it sits on the robot's dark body, so it is not
+// even handed to the SVM stage as a goal.
+TEST(Detector, ARobotsMarkerSeenCloseIsNoGoal) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"goal"});
+  const sim::Renderer r({}, {}, sim::FieldSpec{});
+  sim::World w;
+  w.self.pose = {-100, 0, 0};
+  w.self.tilt_deg = 35;
+  w.ball.pos_cm = {-150, 100};
+  w.robots.push_back({sim::Team::kBlue, 1, {-47, 0, 180}, {}});
+  const auto frame = r.render(w, {}, 1);
+  const auto robot = std::find_if(frame.objects.begin(), frame.objects.end(), [](const auto& o) {
+    return o.kind == sim::Kind::kOpponent || o.kind == sim::Kind::kTeammate;
+  });
+  ASSERT_NE(robot, frame.objects.end());
+  ASSERT_GT(robot->marker_pixels, 2000) << "the marker must be large in the image";
+  ASSERT_EQ(robot->box.y, 0) << "and the robot cut by the top edge";
+  // On a bright floor the same Cb region would be a candidate.
+  const cv::Mat cb = channel_of(frame.image, Channel::kCb);
+  EXPECT_EQ(edge_regions(cb, cv::Mat(cb.size(), CV_8UC1, cv::Scalar(110)), 24).size(), 1u);
+  const Eigen::Isometry3d pose = r.head().camera_in_robot(w.self.pan_deg, w.self.tilt_deg);
+  std::vector<ModelStats> stats;
+  EXPECT_TRUE(detector.detect(frame.image, DetectOptions{}, &pose, &stats).empty());
+  ASSERT_EQ(stats.size(), 1u);
+  EXPECT_EQ(stats[0].edge_candidates, 0);
 }
 
 }  // namespace

@@ -73,7 +73,8 @@ struct Wide {
   __m256i lo, hi;
 };
 PERCEPT_AVX2 inline Wide weighted(__m256i a, __m256i b, __m256i coefficients) {
-  return {_mm256_madd_epi16(_mm256_unpacklo_epi16(a, b), coefficients), _mm256_madd_epi16(_mm256_unpackhi_epi16(a, b), coefficients)};
+  return {_mm256_madd_epi16(_mm256_unpacklo_epi16(a, b), coefficients),
+          _mm256_madd_epi16(_mm256_unpackhi_epi16(a, b), coefficients)};
 }
 
 // 16 bytes of channel c from 48 bytes of pixels, widened to 16 bits.
@@ -104,7 +105,8 @@ PERCEPT_AVX2 inline __m256i chroma(__m256i d, __m256i c_half) {
 }
 
 PERCEPT_AVX2 inline void store_bytes(std::uint8_t* out, __m256i v16) {  // saturated to 0..255
-  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_packus_epi16(_mm256_castsi256_si128(v16), _mm256_extracti128_si256(v16, 1)));
+  const __m128i bytes = _mm_packus_epi16(_mm256_castsi256_si128(v16), _mm256_extracti128_si256(v16, 1));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), bytes);
 }
 
 PERCEPT_AVX2 inline __m256i pair(int a, int b) {

@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "vision/detector/edge_regions.hpp"
 #include "vision/detector/ground_prior.hpp"
 #include "vision/haar/area_resize.hpp"
 #include "vision/haar/cascade_trainer.hpp"
@@ -100,6 +101,27 @@ std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, c
   return kept;
 }
 
+// Goals cut by the image's edge (edge_regions.hpp): each region's window
+// not already under a cascade candidate joins the candidates, seen by one
+// window.
+void add_edge_regions(const ClassModel& m, const cv::Mat& channel, const cv::Mat& grey, std::vector<cv::Rect>& groups,
+                      std::vector<int>& counts, ModelStats& stats) {
+  const std::size_t from_cascade = groups.size();
+  for (const cv::Rect& window : edge_region_windows(channel, grey, m.cascade.window, m.info.margin)) {
+    const cv::Rect box = object_box(window, m.info.margin);
+    bool covered = false;
+    for (std::size_t g = 0; g < from_cascade; ++g) {
+      const cv::Rect b = object_box(groups[g], m.info.margin);
+      const double inter = (b & box).area();
+      covered = covered || inter > 0.3 * (b.area() + box.area() - inter);
+    }
+    if (covered) continue;
+    groups.push_back(window);
+    counts.push_back(1);
+    ++stats.edge_candidates;
+  }
+}
+
 }  // namespace
 
 void merge_per_team(std::vector<Detection>& dets, std::size_t first) {
@@ -176,7 +198,10 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     // group (its mean window): a ball draws tens of neighbouring windows,
     // and one look at their consensus costs a tenth of looking at each.
     std::vector<int> counts;
-    const std::vector<cv::Rect> groups = group_windows(windows, std::max(1, o.scan.min_neighbors), &counts);
+    std::vector<cv::Rect> groups = group_windows(windows, std::max(1, o.scan.min_neighbors), &counts);
+    if (o.edge_regions && o.svm_stage && m.info.refine == Refine::kColour) {
+      add_edge_regions(m, channel, channels.get(Channel::kGrey), groups, counts, ms);
+    }
     std::vector<cv::Rect> kept;
     std::vector<double> scores;
     for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -190,7 +215,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     const auto t2 = std::chrono::steady_clock::now();
     ms.cascade_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
     ms.svm_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
-    ms.cascade_accepted = static_cast<long>(groups.size());
+    ms.cascade_accepted = static_cast<long>(groups.size()) - ms.edge_candidates;
     ms.svm_rejected = static_cast<long>(groups.size() - kept.size());
     const std::size_t first = out.size();
     for (const std::size_t i : suppress_overlaps(kept, scores)) {

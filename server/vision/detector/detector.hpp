@@ -74,7 +74,8 @@ struct ModelStats {
   std::string cls;
   ScanStats scan;  // windows, flat ones, rejections per stage
   long cascade_accepted = 0;  // groups of overlapping accepted windows
-  long svm_rejected = 0;      // of those groups
+  long svm_rejected = 0;      // of those groups and the edge candidates
+  long edge_candidates = 0;   // regions at the image's edge added (DetectOptions::edge_regions)
   double cascade_ms = 0, svm_ms = 0;
   // Of cascade_ms: building the ground prior (0 when cached) and
   // converting the frame to the model's channel (0 when another model did).
@@ -90,6 +91,10 @@ struct DetectOptions {
   // own, its size spread plus half a scale step (sqrt(scale_factor) - 1).
   double prior_tolerance = 0;
   bool svm_stage = true;      // false: the cascade alone (to compare)
+  // Models that refine by colour (goals) also hand their SVM stage the
+  // large regions of their colour at the image's edge (edge_regions.hpp):
+  // goals seen close. Not without the SVM stage.
+  bool edge_regions = true;
   // Detections less sure than this are dropped (0..1; the SVM stage's own
   // threshold gives 0.5, so up to 0.5 it changes nothing).
   double min_confidence = 0;

@@ -148,7 +148,8 @@ PERCEPT_AVX2 void CompiledCascade::block_lockstep(const IntegralImage& ii, cv::P
     for (; k < end; ++k) {
       const Stump& s = stumps_[k];
       const auto& r = s.rects;
-      __m256 v = _mm256_add_ps(weighted_sums<Step>(base, r[0].corner, r[0].weight), weighted_sums<Step>(base, r[1].corner, r[1].weight));
+      __m256 v = _mm256_add_ps(weighted_sums<Step>(base, r[0].corner, r[0].weight),
+                               weighted_sums<Step>(base, r[1].corner, r[1].weight));
       if (s.count == 3) v = _mm256_add_ps(v, weighted_sums<Step>(base, r[2].corner, r[2].weight));
       const __m256 below = _mm256_cmp_ps(_mm256_mul_ps(v, norm), _mm256_set1_ps(s.threshold), _CMP_LT_OQ);
       const __m256 add = _mm256_blendv_ps(_mm256_set1_ps(s.right), _mm256_set1_ps(s.left), below);

@@ -1,0 +1,31 @@
+#pragma once
+// Candidates the cascade cannot give: a goal seen close is cut by the
+// image's edge and wider (or taller) than any window of the cascade's 3:1
+// shape that fits, and the ground prior, which expects a whole goal
+// standing on the floor, rules out the windows on its visible part. Such a
+// goal is a large region of strong colour touching the image's edge: the
+// regions of a chroma plane (Cb for goals) at least 30 from neutral, at
+// least `min_height_px` tall, that touch the left, top or right edge, and
+// are not on a robot's dark body (the grey just around them averages 75 or
+// more: a team marker seen close is a region of the goals' colours too; on
+// the goal training set this drops two thirds of the regions that are not
+// goals and 4 % of those that are). They go on to the model's SVM stage
+// like the cascade's candidates, which rejects the rest that is not a goal.
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace percept::vision {
+
+// The regions' boxes, in image pixels. `grey`: the frame's grey plane.
+// Both are read at a quarter of their size (exact 2x2 averages, twice).
+std::vector<cv::Rect> edge_regions(const cv::Mat& chroma, const cv::Mat& grey, int min_height_px);
+
+// The windows a cascade of window `window` and crop margin `margin` would
+// have had on those regions (twice its window tall or more): each region's
+// object_crop, which may pass the image's edge. Detector and percept-train
+// (whose SVM stage learns from them) both take them from here.
+std::vector<cv::Rect> edge_region_windows(const cv::Mat& chroma, const cv::Mat& grey, cv::Size window, double margin);
+
+}  // namespace percept::vision

@@ -1,0 +1,69 @@
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vision/detector/edge_regions.hpp"
+#include "vision/haar/cascade_trainer.hpp"
+
+namespace percept::vision {
+namespace {
+
+// A neutral chroma plane (128, a little noise) with regions painted in.
+cv::Mat neutral_plane() {
+  cv::Mat p(480, 640, CV_8UC1);
+  cv::RNG rng(3);
+  rng.fill(p, cv::RNG::UNIFORM, 120, 137);
+  return p;
+}
+
+// The frame's grey plane: the carpet's brightness, no robots.
+cv::Mat bright_grey() { return cv::Mat(480, 640, CV_8UC1, cv::Scalar(110)); }
+
+void expect_near(const cv::Rect& got, const cv::Rect& want, int px) {
+  EXPECT_NEAR(got.x, want.x, px) << got;
+  EXPECT_NEAR(got.y, want.y, px) << got;
+  EXPECT_NEAR(got.br().x, want.br().x, px) << got;
+  EXPECT_NEAR(got.br().y, want.br().y, px) << got;
+}
+
+TEST(EdgeRegions, FindsLargeRegionsOfEitherColourAtTheEdgeOnly) {
+  cv::Mat p = neutral_plane();
+  const cv::Rect yellow_goal(0, 0, 344, 160), blue_goal(560, 200, 80, 96);
+  p(yellow_goal).setTo(70);   // far below neutral: yellow
+  p(blue_goal).setTo(190);    // far above: blue
+  p(cv::Rect(250, 300, 120, 80)).setTo(60);   // large, but in the middle: the cascade's to find
+  p(cv::Rect(400, 0, 40, 12)).setTo(60);      // at the edge, but shorter than asked for
+  p(cv::Rect(0, 400, 200, 50)).setTo(110);    // at the edge, but only 18 off neutral
+  const auto found = edge_regions(p, bright_grey(), 24);
+  ASSERT_EQ(found.size(), 2u);
+  const bool yellow_first = found[0].x == 0;
+  expect_near(found[yellow_first ? 0 : 1], yellow_goal, 4);
+  expect_near(found[yellow_first ? 1 : 0], blue_goal, 4);
+}
+
+TEST(EdgeRegions, ARegionOnADarkBodyIsARobotsMarkerNotAGoal) {
+  cv::Mat p = neutral_plane(), grey = bright_grey();
+  const cv::Rect marker(0, 0, 160, 44), body(0, 0, 260, 300);
+  p(marker).setTo(190);
+  grey(body).setTo(45);  // the robot's dark top face and body around the marker
+  EXPECT_TRUE(edge_regions(p, grey, 24).empty());
+  grey(body).setTo(110);  // the same region on the carpet: a goal's
+  EXPECT_EQ(edge_regions(p, grey, 24).size(), 1u);
+}
+
+TEST(EdgeRegions, GivesTheWindowTheCascadeWouldHaveHadOnTheRegion) {
+  cv::Mat p = neutral_plane();
+  const cv::Rect goal(0, 0, 640, 172);  // seen close: wider than the image, cut at the top
+  p(goal).setTo(60);
+  const cv::Size window(36, 12);
+  const auto windows = edge_region_windows(p, bright_grey(), window, 0.15);
+  ASSERT_EQ(windows.size(), 1u);
+  const cv::Rect& w = windows[0];
+  EXPECT_NEAR(static_cast<double>(w.width) / w.height, 3.0, 0.02);  // the window's shape
+  EXPECT_EQ((w & goal), goal) << "the window holds the whole region, " << w;
+  expect_near(object_box(w, 0.15), cv::Rect(0, -21, 640, 214), 3);  // the region at the window's 3:1, about its centre
+  EXPECT_TRUE(edge_region_windows(neutral_plane(), bright_grey(), window, 0.15).empty());
+}
+
+}  // namespace
+}  // namespace percept::vision
