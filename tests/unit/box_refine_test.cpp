@@ -119,6 +119,22 @@ TEST(RefineColour, AWindowOnPartOfTheGoalGrowsToTheWholeGoalPastTheRobotInFront)
   EXPECT_NEAR(r->br().y, 76, 4);
 }
 
+TEST(RefineColour, ARobotsMarkerBesideTheGoalJoinsItsBoxOnlyWhenNotSeenOnTheDarkBody) {
+  cv::Mat cb = goal_scene();
+  cb(cv::Rect(170, 44, 28, 26)).setTo(55);  // a robot's marker seen close, of the goal's colour, in its rows
+  cv::Mat grey(cb.size(), CV_8UC1, cv::Scalar(120));
+  grey(cv::Rect(90, 30, 30, 60)).setTo(40);  // the robot in front of the goal
+  grey(cv::Rect(164, 30, 36, 60)).setTo(40);  // the marker's robot: its dark body round the marker
+  const cv::Rect window(30, 20, 40, 60);
+  const auto blind = refine_colour(cb, window);
+  ASSERT_TRUE(blind);
+  EXPECT_GT(blind->br().x, 190) << "without the grey plane the marker joins";
+  const auto r = refine_colour(cb, window, grey);
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(r->x, 40, 1);
+  EXPECT_NEAR(r->br().x, 160, 4) << "the goal's right part beside the robot in front still joins, the marker does not";
+}
+
 TEST(RefineColour, AWindowWithoutAStrongColourIsDropped) {
   const cv::Mat cb = goal_scene();
   EXPECT_FALSE(refine_colour(cb, cv::Rect(0, 60, 40, 60)));  // wall over carpet: 28 off neutral

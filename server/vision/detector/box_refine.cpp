@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "settings/choice.hpp"
+#include "vision/detector/edge_regions.hpp"
 #include "vision/haar/area_resize.hpp"
 
 namespace percept::vision {
@@ -72,29 +73,31 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
   // Otsu splits anything, noise too: the two parts must differ clearly.
   if (cv::mean(px, mask)[0] - cv::mean(px, ~mask)[0] < kMinContrast) return std::nullopt;
   if (dark) mask = ~mask;
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   const cv::Point centre = part.to_shrunk({window.x + window.width / 2, window.y + window.height / 2});
-  const cv::Rect all({0, 0}, px.size());
-  int best = 0;
-  if (all.contains(centre)) best = labels.at<int>(centre);
-  const cv::Rect box_in_part = part.to_shrunk(box);
-  if (best == 0) {  // the centre is background: the largest bright region over the box
+  cv::Rect found;
+  if (cv::Rect({0, 0}, px.size()).contains(centre) && mask.at<std::uint8_t>(centre) != 0) {
+    // The region at the centre, by a flood fill from there: the same box
+    // as labelling every region, at a fraction of the cost.
+    cv::floodFill(mask, centre, 128, &found, 0, 0, 8);
+  } else {  // the centre is background: the largest bright region over the box
+    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+    const cv::Rect box_in_part = part.to_shrunk(box);
     int area = 0;
     for (int i = 1; i < n; ++i) {
       if ((component_box(stats, i) & box_in_part).area() > 0 && stats.at<int>(i, cv::CC_STAT_AREA) > area) {
         area = stats.at<int>(i, cv::CC_STAT_AREA);
-        best = i;
+        found = component_box(stats, i);
       }
     }
   }
-  if (best == 0) return std::nullopt;
-  const cv::Rect r = part.to_image(component_box(stats, best)) & roi;
+  if (found.empty()) return std::nullopt;
+  const cv::Rect r = part.to_image(found) & roi;
   const double inter = (r & box).area();
   if (inter < 0.3 * (r.area() + box.area() - inter)) return std::nullopt;
   return r;
 }
 
-std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window) {
+std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window, const cv::Mat& grey) {
   const cv::Rect roi = window & cv::Rect({0, 0}, chroma.size());
   if (roi.width < 4 || roi.height < 4) return std::nullopt;
   const Shrunk part = shrunk_part(chroma, roi);
@@ -147,11 +150,17 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
   // rest of it (a robot's marker, a thin ellipse, is smaller; the goal's
   // nearer side reaches lower than the part behind).
   const cv::Rect rows = box;
+  cv::Mat grey_quarter;  // made on first use
   for (int i = 1; i < m; ++i) {
     if (touches[static_cast<std::size_t>(i)] || stats.at<int>(i, cv::CC_STAT_AREA) * 4 < touched_area) continue;
     const cv::Rect region = quarter.to_image(component_box(stats, i));
     const int top = std::max(region.y, rows.y), bottom = std::min(region.br().y, rows.br().y);
-    if ((bottom - top) * 3 >= std::min(region.height, rows.height)) grow(i);
+    if ((bottom - top) * 3 < std::min(region.height, rows.height)) continue;
+    if (!grey.empty()) {
+      if (grey_quarter.empty()) area_resize(grey, grey_quarter, quarter.pixels.size());
+      if (on_dark_body(labels, i, component_box(stats, i), grey_quarter)) continue;
+    }
+    grow(i);
   }
   return box;
 }

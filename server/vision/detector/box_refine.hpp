@@ -35,7 +35,9 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
 // window). nullopt, and the detection is dropped, when that part is not a
 // colour (under 30 from neutral: at 40, half the goals were lost, blue
 // ones in dim light among them) or not clearly apart from the rest (under
-// 30: the carpet against a white line or a robot).
-std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window);
+// 30: the carpet against a white line or a robot). `grey`, the frame's
+// grey plane, if given: regions of the colour on a robot's dark body (its
+// team marker: on_dark_body, edge_regions.hpp) join no goal's box.
+std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window, const cv::Mat& grey = {});
 
 }  // namespace percept::vision

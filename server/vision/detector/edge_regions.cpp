@@ -22,7 +22,7 @@ std::vector<cv::Rect> edge_regions(const cv::Mat& chroma, const cv::Mat& grey, i
   std::vector<cv::Rect> out;
   const cv::Size small(chroma.cols / kFactor, chroma.rows / kFactor);
   if (small.width < 2 || small.height < 2) return out;
-  thread_local cv::Mat plane, grey_small, mask, region, around;
+  thread_local cv::Mat plane, grey_small, mask;
   area_resize(chroma, plane, small);
   bool have_grey = false;
   for (const bool above : {false, true}) {
@@ -41,15 +41,9 @@ std::vector<cv::Rect> edge_regions(const cv::Mat& chroma, const cv::Mat& grey, i
       cv::Rect b;
       const int area = cv::floodFill(mask, {x, y}, ++label, &b, 0, 0, 8);
       if (b.height * kFactor < min_height_px || area < kMinFill * b.area()) return;
-      // The ring two plane pixels wide around it, inside the image (read
-      // in the region's box and two pixels more).
       if (!have_grey) area_resize(grey, grey_small, small);
       have_grey = true;
-      const cv::Rect near = cv::Rect(b.x - 2, b.y - 2, b.width + 4, b.height + 4) & cv::Rect({0, 0}, small);
-      cv::compare(mask(near), label, region, cv::CMP_EQ);
-      cv::dilate(region, around, cv::Mat(), {-1, -1}, 2, cv::BORDER_CONSTANT, cv::Scalar(0));
-      around &= ~region;
-      if (cv::mean(grey_small(near), around)[0] < kMinAround) return;
+      if (on_dark_body(mask, label, b, grey_small)) return;
       out.emplace_back(b.x * kFactor, b.y * kFactor, b.width * kFactor, b.height * kFactor);
     };
     for (int x = 0; x < small.width; ++x) region_at(x, 0);
@@ -59,6 +53,17 @@ std::vector<cv::Rect> edge_regions(const cv::Mat& chroma, const cv::Mat& grey, i
     }
   }
   return out;
+}
+
+bool on_dark_body(const cv::Mat& labels, int label, const cv::Rect& box, const cv::Mat& grey) {
+  CV_Assert(grey.type() == CV_8UC1 && grey.size() == labels.size());
+  // Read in the region's box and two pixels more.
+  thread_local cv::Mat region, around;
+  const cv::Rect near = cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) & cv::Rect({0, 0}, labels.size());
+  cv::compare(labels(near), label, region, cv::CMP_EQ);
+  cv::dilate(region, around, cv::Mat(), {-1, -1}, 2, cv::BORDER_CONSTANT, cv::Scalar(0));
+  around &= ~region;
+  return cv::countNonZero(around) > 0 && cv::mean(grey(near), around)[0] < kMinAround;
 }
 
 std::vector<cv::Rect> edge_region_windows(const cv::Mat& chroma, const cv::Mat& grey, cv::Size window, double margin) {

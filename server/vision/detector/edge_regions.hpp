@@ -28,4 +28,11 @@ std::vector<cv::Rect> edge_regions(const cv::Mat& chroma, const cv::Mat& grey, i
 // (whose SVM stage learns from them) both take them from here.
 std::vector<cv::Rect> edge_region_windows(const cv::Mat& chroma, const cv::Mat& grey, cv::Size window, double margin);
 
+// Whether region `label` of `labels` (8-bit or 32-bit labels; `box`, its
+// box there) lies on a robot's dark body: the grey just around it, a ring
+// two pixels wide inside the image, averages under 75 (`grey`: the grey
+// plane at the labels' size). Box refinement asks it too, so that a
+// marker does not join a goal's box.
+bool on_dark_body(const cv::Mat& labels, int label, const cv::Rect& box, const cv::Mat& grey);
+
 }  // namespace percept::vision

@@ -1,6 +1,7 @@
 #pragma once
 // IntegralImage: sums and squared sums of a single-channel 8-bit image over
-// any upright rectangle in constant time (the sums by cv::integral, the
+// any upright rectangle in constant time (both by one AVX2 pass of our own
+// where the processor has it; else the sums by cv::integral and the
 // squared sums, which it has only in floating point, by a vectorised pass
 // of our own).
 
