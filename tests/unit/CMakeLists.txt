@@ -33,3 +33,8 @@ target_link_libraries(percept_unit_tests PRIVATE
 target_compile_definitions(percept_unit_tests PRIVATE
   PERCEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(percept_unit_tests DISCOVERY_TIMEOUT 30)
+# The vision tests again on the plain paths (vision/haar/cpu_features.hpp):
+# they must give the same answers as the AVX2 ones.
+add_test(NAME VisionWithoutAvx2
+  COMMAND percept_unit_tests --gtest_filter=CpuFeatures.*:ColourPlanes.*:FrameChannels.*:IntegralImage.*:HaarFeature.*:Cascade.*:CompiledCascade.*:Detector.*:EdgeRegions.*:Refine*)
+set_tests_properties(VisionWithoutAvx2 PROPERTIES ENVIRONMENT PERCEPT_NO_AVX2=1)

@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <opencv2/imgproc.hpp>
 
 #include "vision/detector/channel.hpp"
 #include "vision/detector/colour_planes.hpp"
+#include "vision/haar/compiled_cascade.hpp"
+#include "vision/haar/cpu_features.hpp"
 
 namespace percept::vision {
 namespace {
@@ -78,6 +82,25 @@ TEST(FrameChannels, GivesEachChannelOfTheFrameItWasLastGiven) {
   EXPECT_EQ(differing(channels.get(Channel::kCb), b.cb), 0);
   EXPECT_EQ(differing(channels.get(Channel::kGrey), b.grey), 0);
   EXPECT_EQ(differing(channel_of(second, Channel::kCr), b.cr), 0);
+}
+
+}  // namespace
+}  // namespace percept::vision
+
+namespace percept::vision {
+namespace {
+
+TEST(CpuFeatures, TheEnvironmentTurnsTheAvx2PathsOff) {
+  const bool off = std::getenv("PERCEPT_NO_AVX2") != nullptr;
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+  EXPECT_EQ(avx2_enabled(), !off && __builtin_cpu_supports("avx2"));
+#endif
+  if (off) {
+    EXPECT_FALSE(avx2_enabled());
+    EXPECT_FALSE(colour_planes_vectorised());
+    Cascade c;
+    EXPECT_FALSE(CompiledCascade(c, 64).vectorised());
+  }
 }
 
 }  // namespace

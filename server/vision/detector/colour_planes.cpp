@@ -5,6 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/haar/cpu_features.hpp"
+
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
 #define PERCEPT_COLOUR_PLANES_AVX2 1
 #include <immintrin.h>
@@ -138,8 +140,7 @@ PERCEPT_AVX2 void planes_avx2(const std::uint8_t* p, int n, std::uint8_t* g, std
 
 bool colour_planes_vectorised() {
 #ifdef PERCEPT_COLOUR_PLANES_AVX2
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  return avx2;
+  return avx2_enabled();
 #else
   return false;
 #endif

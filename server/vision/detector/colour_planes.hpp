@@ -8,9 +8,10 @@
 // must then be split, and grey is a second pass over the frame; together
 // 0.7 ms of a 640x480 frame in the detector, against about 0.1 ms for one
 // pass that writes only the planes. The pass uses AVX2 where the processor
-// has it (checked at run time, so one build runs on any x86-64) and plain
-// code elsewhere; both round exactly as OpenCV does (its fixed-point
-// coefficients: grey in 15 bits, YCrCb in 14).
+// has it (checked at run time, so one build runs on any x86-64;
+// vision/haar/cpu_features.hpp) and cvtColor elsewhere; the pass rounds
+// exactly as OpenCV does (its fixed-point coefficients: grey in 15 bits,
+// YCrCb in 14).
 
 #include <opencv2/core.hpp>
 
@@ -20,7 +21,7 @@ namespace percept::vision {
 // (re)allocated to its size, CV_8UC1.
 void colour_planes(const cv::Mat& bgr, cv::Mat& grey, cv::Mat& cr, cv::Mat& cb);
 
-// Whether colour_planes takes the AVX2 path on this processor.
+// Whether colour_planes takes the AVX2 path here (avx2_enabled).
 bool colour_planes_vectorised();
 
 }  // namespace percept::vision

@@ -1,5 +1,7 @@
 #include "vision/haar/compiled_cascade.hpp"
 
+#include "vision/haar/cpu_features.hpp"
+
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
 #define PERCEPT_CASCADE_AVX2 1
 #include <immintrin.h>
@@ -33,7 +35,7 @@ CompiledCascade::CompiledCascade(const Cascade& c, int stride, bool vectorise) :
   }
 #ifdef PERCEPT_CASCADE_AVX2
   // The lockstep path reads sums of squares as signed 32-bit lanes.
-  vectorised_ = vectorise && __builtin_cpu_supports("avx2") && inner_area_ * 255.0 * 255.0 < 2147483647.0;
+  vectorised_ = vectorise && avx2_enabled() && inner_area_ * 255.0 * 255.0 < 2147483647.0;
 #else
   (void)vectorise;
 #endif

@@ -40,8 +40,8 @@ class CompiledCascade {
   void stages_passed_block(const IntegralImage& ii, cv::Point origin, int step, int count, int* passed) const;
 
   int stride() const { return stride_; }
-  // Whether stages_passed_block takes the AVX2 path (the processor has it
-  // and the window's sums of squares fit 31 bits).
+  // Whether stages_passed_block takes the AVX2 path (avx2_enabled,
+  // cpu_features.hpp, and the window's sums of squares fit 31 bits).
   bool vectorised() const { return vectorised_; }
 
  private:

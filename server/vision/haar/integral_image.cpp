@@ -8,6 +8,8 @@
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "vision/haar/cpu_features.hpp"
+
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
 #define PERCEPT_INTEGRAL_AVX2 1
 #include <immintrin.h>
@@ -70,15 +72,6 @@ PERCEPT_AVX2 void tables_avx2(const cv::Mat& gray8, std::int32_t* sums, std::uin
 #undef PERCEPT_AVX2
 #endif
 
-bool tables_vectorised() {
-#ifdef PERCEPT_INTEGRAL_AVX2
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  return avx2;
-#else
-  return false;
-#endif
-}
-
 }  // namespace
 
 void IntegralImage::assign(const cv::Mat& gray8, int stride) {
@@ -102,7 +95,7 @@ void IntegralImage::assign(const cv::Mat& gray8, int stride) {
     return;
   }
 #ifdef PERCEPT_INTEGRAL_AVX2
-  if (tables_vectorised()) {
+  if (avx2_enabled()) {
     std::fill_n(sum_.begin(), stride_, 0);
     std::fill_n(sqsum_.begin(), stride_, 0u);
     tables_avx2(gray8, sum_.data(), sqsum_.data(), stride_);
