@@ -68,6 +68,7 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
   for (std::size_t d = 0; d < dets.size(); ++d) {
     if (dets[d].cls == m.cls && !det_used[d]) {
       ++t.false_alarms;
+      t.false_alarms_team_unknown += !m.teams.empty() && dets[d].team.empty();
       t.false_alarm_boxes.push_back(dets[d].box);
     }
   }

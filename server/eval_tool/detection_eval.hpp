@@ -37,6 +37,10 @@ struct Tally {
   // Objects whose team can be told (vision::team_visible; every object
   // without a team), and robots reported with their team unknown.
   long must_marker_seen = 0, classified_marker_seen = 0, team_unknown = 0;
+  // Of the false alarms of a model with teams, those reported with their
+  // team unknown: perceptd sends these as OBSTACLE (a robot of either team,
+  // or an obstacle), the others as a teammate or an opponent.
+  long false_alarms_team_unknown = 0;
   std::map<int, std::pair<long, long>> by_height;  // height bucket (px, lower edge) -> (must, found)
   double cascade_ms = 0, svm_ms = 0;
   double prior_ms = 0, channel_ms = 0, resize_ms = 0, integral_ms = 0, windows_ms = 0;  // of cascade_ms

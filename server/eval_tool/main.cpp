@@ -61,6 +61,7 @@ void print(const std::map<Row, eval::Tally>& tally, std::ostream& js) {
        << key.lux << "\", \"images\": " << t.images << ", \"must_find\": " << t.must << ", \"recall\": " << recall
        << ", \"classification_rate\": " << cls << ", \"classification_rate_marker_seen\": " << cls_seen
        << ", \"team_unknown\": " << t.team_unknown
+       << ", \"false_positives_per_frame_with_a_team\": " << ratio(t.false_alarms - t.false_alarms_team_unknown, t.images)
        << ", \"precision\": " << precision
        << ", \"false_positives_per_frame\": " << fpf << ", \"cascade_ms_per_frame\": " << t.cascade_ms / n
        << ", \"svm_ms_per_frame\": " << t.svm_ms / n << ", \"windows_per_frame\": " << static_cast<double>(t.windows) / n
@@ -83,6 +84,9 @@ void print_details(const std::map<Row, eval::Tally>& tally) {
     if (t.must_marker_seen < t.must || t.team_unknown > 0) {
       std::printf("\n  team: %ld of %ld with the marker out of view; %ld found reported as team unknown", t.must - t.must_marker_seen,
                   t.must, t.team_unknown);
+      std::printf("\n  false alarms: %ld, %ld of them with their team unknown (perceptd: OBSTACLE): %.3f per frame as a "
+                  "teammate or opponent", t.false_alarms, t.false_alarms_team_unknown,
+                  ratio(t.false_alarms - t.false_alarms_team_unknown, t.images));
     }
     const double n = static_cast<double>(std::max<long>(1, t.images));
     std::printf("\n  per frame: %.0f windows, rejected by stage:", static_cast<double>(t.windows) / n);

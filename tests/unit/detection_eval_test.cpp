@@ -53,7 +53,8 @@ TEST(DetectionEval, MatchesByIoUAndIgnoresDifficultObjects) {
 }
 
 TEST(DetectionEval, ATeamIsNeededWhereTheMarkerShowsAndNeverWrong) {
-  const auto robot = model("robot", {"teammate", "opponent"});
+  auto robot = model("robot", {"teammate", "opponent"});
+  robot.teams = {"blue", "yellow"};
   const cv::Rect a(0, 0, 50, 50), b(100, 0, 50, 50), c(200, 0, 50, 50), d(300, 0, 50, 50), e(400, 0, 50, 50), f(500, 0, 50, 50);
   const std::vector<vision::VocObject> truth = {
       object("opponent", a, "blue", 100), object("opponent", b, "blue", 100), object("opponent", c, "blue", 100),
@@ -70,6 +71,11 @@ TEST(DetectionEval, ATeamIsNeededWhereTheMarkerShowsAndNeverWrong) {
   EXPECT_EQ(t.classified_marker_seen, 1);
   EXPECT_EQ(t.team_unknown, 2);
   EXPECT_EQ(t.wrong_team, (std::vector<cv::Rect>{b, c, f}));
+  // Two false alarms, one of them with its team unknown (an OBSTACLE on
+  // the wire).
+  score(robot, truth, {detection("robot", {0, 300, 40, 40}, ""), detection("robot", {100, 300, 40, 40}, "blue")}, {}, t);
+  EXPECT_EQ(t.false_alarms, 2);
+  EXPECT_EQ(t.false_alarms_team_unknown, 1);
 }
 
 }  // namespace
