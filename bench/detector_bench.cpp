@@ -162,8 +162,10 @@ int main(int argc, char** argv) {
   }
   const double n = static_cast<double>(reps) * frames;
   std::printf("640x480, one core, models %s (%zu), %d frames\n", classes.c_str(), names.size(), frames);
-  std::printf("vector paths: colour planes %s, cascade windows %s\n", vision::colour_planes_vectorised() ? "AVX2" : "cvtColor",
-              vision::CompiledCascade(detector.models()[0].cascade, 64).vectorised() ? "AVX2 lockstep" : "one by one");
+  const bool planes_avx2 = vision::colour_planes_vectorised();
+  const bool windows_avx2 = vision::CompiledCascade(detector.models()[0].cascade, 64).vectorised();
+  std::printf("vector paths: colour planes %s, cascade windows %s\n", planes_avx2 ? "AVX2" : "cvtColor",
+              windows_avx2 ? "AVX2 lockstep" : "one by one");
   std::printf("%-30s %10s %12s\n", "", "ms/frame", "ball recall");
   for (const Side* s : {&ours, &full, &cv}) {
     if (ours_only && s != &ours) continue;
@@ -185,11 +187,23 @@ int main(int argc, char** argv) {
   std::printf("ratio detectMultiScale / percept (ground prior): %.2f; whole image / ground prior: %.2f\n",
               cv.seconds / ours.seconds, full.seconds / ours.seconds);
   if (!json.empty()) {
-    std::ofstream(json) << "{\"benchmark\": \"detector\", \"frames\": " << frames << ", \"models\": \"" << classes
-                        << "\", \"ours_ms\": " << 1000 * ours.seconds / n << ", \"ours_whole_image_ms\": " << 1000 * full.seconds / n
-                        << ", \"opencv_ms\": " << 1000 * cv.seconds / n << ", \"ratio\": " << cv.seconds / ours.seconds
-                        << ", \"ours_ball_recall\": " << static_cast<double>(ours.found) / std::max(1, ours.must)
-                        << ", \"opencv_ball_recall\": " << static_cast<double>(cv.found) / std::max(1, cv.must) << "}\n";
+    std::ofstream out(json);
+    out << "{\"benchmark\": \"detector\", \"frames\": " << frames << ", \"models\": \"" << classes
+        << "\", \"ours_ms\": " << 1000 * ours.seconds / n << ", \"ours_whole_image_ms\": " << 1000 * full.seconds / n
+        << ", \"opencv_ms\": " << 1000 * cv.seconds / n << ", \"ratio\": " << cv.seconds / ours.seconds
+        << ", \"ours_ball_recall\": " << static_cast<double>(ours.found) / std::max(1, ours.must)
+        << ", \"opencv_ball_recall\": " << static_cast<double>(cv.found) / std::max(1, cv.must)
+        << ", \"avx2\": {\"colour_planes\": " << (planes_avx2 ? "true" : "false")
+        << ", \"cascade_windows\": " << (windows_avx2 ? "true" : "false") << "}, \"per_model_ms\": {";
+    const char* part_names[] = {"scan", "resize", "tables", "windows", "svm", "prior", "channel", "after"};
+    bool first_model = true;
+    for (const auto& [cls, p] : parts) {
+      out << (first_model ? "" : ", ") << "\"" << cls << "\": {";
+      for (std::size_t k = 0; k < p.size(); ++k) out << (k ? ", " : "") << "\"" << part_names[k] << "\": " << p[k] / n;
+      out << "}";
+      first_model = false;
+    }
+    out << "}}\n";
   }
   return 0;
 }
