@@ -135,6 +135,18 @@ TEST(RefineColour, ARobotsMarkerBesideTheGoalJoinsItsBoxOnlyWhenNotSeenOnTheDark
   EXPECT_NEAR(r->br().x, 160, 4) << "the goal's right part beside the robot in front still joins, the marker does not";
 }
 
+TEST(RefineColour, CarpetWithALittleYellowInItIsNoGoal) {
+  // Carpet (28 below neutral) and a small patch of a marker's yellow: the
+  // part below neutral averages 32 off, a colour above neutral but not
+  // below it, where the carpet lies.
+  cv::Mat cb(120, 200, CV_8UC1, cv::Scalar(128));
+  cb.rowRange(50, 120).setTo(100);
+  cb(cv::Rect(40, 80, 30, 20)).setTo(55);
+  EXPECT_FALSE(refine_colour(cb, cv::Rect(0, 20, 120, 80)));  // wall, carpet and the patch: Otsu parts the wall off
+  cv::Mat blue = 256 - cb;  // the same, mirrored above neutral: 32 off is a colour there
+  EXPECT_TRUE(refine_colour(blue, cv::Rect(0, 20, 120, 80)));
+}
+
 TEST(RefineColour, AWindowWithoutAStrongColourIsDropped) {
   const cv::Mat cb = goal_scene();
   EXPECT_FALSE(refine_colour(cb, cv::Rect(0, 60, 40, 60)));  // wall over carpet: 28 off neutral

@@ -33,9 +33,10 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
 // robots in front of it), grown by the regions clearly of that colour it
 // touches outside the window (a goal seen close is wider than any
 // window). nullopt, and the detection is dropped, when that part is not a
-// colour (under 30 from neutral: at 40, half the goals were lost, blue
-// ones in dim light among them) or not clearly apart from the rest (under
-// 30: the carpet against a white line or a robot). `grey`, the frame's
+// colour (under 30 from neutral above it: at 40, half the goals were lost,
+// blue ones in dim light among them; under 40 below it, where the green
+// carpet lies too, 23 off) or not clearly apart from the rest (under 30:
+// the carpet against a white line or a robot). `grey`, the frame's
 // grey plane, if given: regions of the colour on a robot's dark body (its
 // team marker: on_dark_body, edge_regions.hpp) join no goal's box.
 std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window, const cv::Mat& grey = {});
