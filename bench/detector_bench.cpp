@@ -113,8 +113,9 @@ int main(int argc, char** argv) {
     return b;
   };
   std::vector<vision::ModelStats> stats;
-  // per model, ms: scan (resizing, integral tables, windows), SVM stage, ground prior, channel, after
-  std::map<std::string, std::array<double, 8>> parts;
+  // Per model, ms: scan (of it resizing, integral tables, windows), SVM stage, ground prior, channel, after.
+  constexpr std::array<const char*, 8> kParts{"scan", "resize", "tables", "windows", "svm", "prior", "channel", "after"};
+  std::map<std::string, std::array<double, kParts.size()>> parts;
   for (int rep = 0; rep < reps; ++rep) {  // interleaved, so all sides see the same machine
     for (std::size_t i = 0; i < shots.size(); ++i) {
       const cv::Mat& img = shots[i].image;
@@ -174,11 +175,12 @@ int main(int argc, char** argv) {
   double model_ms = 0;
   std::printf("ours, per model and frame (ms): scan (of it: resizing, integral tables, windows), SVM stage, ground prior,\n"
               "channel conversion, after the SVM (refinement, team)\n");
-  std::printf("  %-6s %6s %6s %6s %6s %6s %6s %6s %6s\n", "model", "scan", "resize", "tables", "windows", "SVM", "prior", "channel",
-              "after");
+  std::printf("  %-6s", "model");
+  for (const char* name : kParts) std::printf(" %7s", name);
+  std::printf("\n");
   for (const auto& [cls, p] : parts) {
     std::printf("  %-6s", cls.c_str());
-    for (double v : p) std::printf(" %6.2f", v / n);
+    for (double v : p) std::printf(" %7.2f", v / n);
     std::printf("\n");
     for (const std::size_t k : {0, 4, 5, 6, 7}) model_ms += p[k] / n;
   }
@@ -195,11 +197,10 @@ int main(int argc, char** argv) {
         << ", \"opencv_ball_recall\": " << static_cast<double>(cv.found) / std::max(1, cv.must)
         << ", \"avx2\": {\"colour_planes\": " << (planes_avx2 ? "true" : "false")
         << ", \"cascade_windows\": " << (windows_avx2 ? "true" : "false") << "}, \"per_model_ms\": {";
-    const char* part_names[] = {"scan", "resize", "tables", "windows", "svm", "prior", "channel", "after"};
     bool first_model = true;
     for (const auto& [cls, p] : parts) {
       out << (first_model ? "" : ", ") << "\"" << cls << "\": {";
-      for (std::size_t k = 0; k < p.size(); ++k) out << (k ? ", " : "") << "\"" << part_names[k] << "\": " << p[k] / n;
+      for (std::size_t k = 0; k < p.size(); ++k) out << (k ? ", " : "") << "\"" << kParts[k] << "\": " << p[k] / n;
       out << "}";
       first_model = false;
     }

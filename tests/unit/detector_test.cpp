@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "eval_tool/detection_eval.hpp"
 #include "render/renderer.hpp"
 #include "vision/detector/channel.hpp"
 #include "vision/detector/detector.hpp"
@@ -32,11 +33,6 @@ TEST(Detector, MinConfidenceDropsTheLessSureDetectionsOnly) {
   EXPECT_TRUE(detector.detect(frame.image, o, &pose).empty());
 }
 
-double iou(const cv::Rect& a, const cv::Rect& b) {
-  const double i = (a & b).area();
-  return i / (a.area() + b.area() - i);
-}
-
 // The shipped goal model, our robot in front of the blue goal (its mouth
 // 200 cm ahead of the centre spot) and nearer and nearer: the goal fills
 // the image's width, and at the steeper tilts the image's top edge cuts it
@@ -59,7 +55,7 @@ TEST(Detector, AGoalSeenCloseIsFoundByItsRegionAtTheImagesEdge) {
     const auto found = detector.detect(frame.image, o, &pose);
     ASSERT_EQ(found.size(), 1u) << "at " << x_cm << " cm, tilt " << tilt_deg;
     EXPECT_EQ(found[0].team, "blue");
-    EXPECT_GT(iou(found[0].box, goal->box), 0.9) << found[0].box << " against " << goal->box;
+    EXPECT_GT(eval::iou(found[0].box, goal->box), 0.9) << found[0].box << " against " << goal->box;
     o.edge_regions = false;
     EXPECT_TRUE(detector.detect(frame.image, o, &pose).empty()) << "the cascade alone, at " << x_cm << " cm";
   }

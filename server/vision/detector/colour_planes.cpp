@@ -7,8 +7,7 @@
 
 #include "vision/haar/cpu_features.hpp"
 
-#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
-#define PERCEPT_COLOUR_PLANES_AVX2 1
+#ifdef PERCEPT_AVX2_CODE
 #include <immintrin.h>
 #endif
 
@@ -28,7 +27,7 @@ void planes_by_opencv(const cv::Mat& bgr, cv::Mat& grey, cv::Mat& cr, cv::Mat& c
   cv::extractChannel(ycc, cb, 2);
 }
 
-#ifdef PERCEPT_COLOUR_PLANES_AVX2
+#ifdef PERCEPT_AVX2_CODE
 
 std::uint8_t saturate(int v) { return static_cast<std::uint8_t>(v < 0 ? 0 : v > 255 ? 255 : v); }
 
@@ -64,9 +63,7 @@ const Masks& channel_masks() {
   return masks;
 }
 
-// The AVX2 path. Helpers carry the target attribute themselves (lambdas
-// in a target function would not inherit it).
-#define PERCEPT_AVX2 __attribute__((target("avx2")))
+// The AVX2 path (PERCEPT_AVX2: cpu_features.hpp).
 
 // a * ca + b * cb per 16-bit lane pair, as 32-bit lanes: the low and high
 // halves of each 128-bit lane (unpack and madd stay inside lanes, and the
@@ -133,22 +130,15 @@ PERCEPT_AVX2 void planes_avx2(const std::uint8_t* p, int n, std::uint8_t* g, std
   planes_scalar(p + 3 * i, n - i, g + i, cr + i, cb + i);
 }
 
-#undef PERCEPT_AVX2
 #endif
 
 }  // namespace
 
-bool colour_planes_vectorised() {
-#ifdef PERCEPT_COLOUR_PLANES_AVX2
-  return avx2_enabled();
-#else
-  return false;
-#endif
-}
+bool colour_planes_vectorised() { return avx2_enabled(); }
 
 void colour_planes(const cv::Mat& bgr, cv::Mat& grey, cv::Mat& cr, cv::Mat& cb) {
   CV_Assert(bgr.type() == CV_8UC3);
-#ifdef PERCEPT_COLOUR_PLANES_AVX2
+#ifdef PERCEPT_AVX2_CODE
   if (colour_planes_vectorised()) {
     for (cv::Mat* plane : {&grey, &cr, &cb}) plane->create(bgr.size(), CV_8UC1);
     const Masks& masks = channel_masks();

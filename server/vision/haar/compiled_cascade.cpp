@@ -2,12 +2,22 @@
 
 #include "vision/haar/cpu_features.hpp"
 
-#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
-#define PERCEPT_CASCADE_AVX2 1
+#ifdef PERCEPT_AVX2_CODE
 #include <immintrin.h>
 #endif
 
 namespace percept::vision {
+namespace {
+
+// A rectangle's sum from its four corners' table entries:
+// (bottom-right - bottom-left) - (top-right - top-left), no step leaving
+// the table's type (sums of squares wrap modulo 2^32 alike).
+template <class T>
+T corner_sum(const T* base, const std::array<std::int32_t, 4>& c) {
+  return (base[c[3]] - base[c[2]]) - (base[c[1]] - base[c[0]]);
+}
+
+}  // namespace
 
 CompiledCascade::CompiledCascade(const Cascade& c, int stride, bool vectorise) : stride_(stride) {
   const auto corners = [stride](const cv::Rect& r) {
@@ -33,7 +43,7 @@ CompiledCascade::CompiledCascade(const Cascade& c, int stride, bool vectorise) :
     }
     stage_end_threshold_.emplace_back(stumps_.size(), st.threshold);
   }
-#ifdef PERCEPT_CASCADE_AVX2
+#ifdef PERCEPT_AVX2_CODE
   // The lockstep path reads sums of squares as signed 32-bit lanes.
   vectorised_ = vectorise && avx2_enabled() && inner_area_ * 255.0 * 255.0 < 2147483647.0;
 #else
@@ -50,10 +60,7 @@ int CompiledCascade::stages_passed(const IntegralImage& ii, cv::Point o, float n
     double sum = 0;
     for (; k < end; ++k) {
       const Stump& s = stumps_[k];
-      // (bottom-right - bottom-left) - (top-right - top-left): no step leaves int32.
-      const auto rect_sum = [base](const Rect& r) {
-        return static_cast<float>((base[r.corner[3]] - base[r.corner[2]]) - (base[r.corner[1]] - base[r.corner[0]]));
-      };
+      const auto rect_sum = [base](const Rect& r) { return static_cast<float>(corner_sum(base, r.corner)); };
       // Haar features have two rectangles or three (a missing one weighs 0): no loop.
       float v = s.rects[0].weight * rect_sum(s.rects[0]) + s.rects[1].weight * rect_sum(s.rects[1]);
       if (s.count == 3) v += s.rects[2].weight * rect_sum(s.rects[2]);
@@ -70,17 +77,13 @@ void CompiledCascade::block_one_by_one(const IntegralImage& ii, cv::Point o, int
     const cv::Point w(o.x + step * j, o.y);
     const std::int32_t* s = ii.sum_row(w.y) + w.x;
     const std::uint32_t* q = ii.squared_sum_row(w.y) + w.x;
-    const std::int32_t sum = (s[inner_[3]] - s[inner_[2]]) - (s[inner_[1]] - s[inner_[0]]);
-    const std::uint32_t squares = (q[inner_[3]] - q[inner_[2]]) - (q[inner_[1]] - q[inner_[0]]);
-    const float norm = Cascade::norm_factor_of(inner_area_, sum, squares);
+    const float norm = Cascade::norm_factor_of(inner_area_, corner_sum(s, inner_), corner_sum(q, inner_));
     passed[j] = norm == 0 ? -1 : stages_passed(ii, w, norm);
   }
 }
 
-#ifdef PERCEPT_CASCADE_AVX2
+#ifdef PERCEPT_AVX2_CODE
 namespace {
-
-#define PERCEPT_AVX2 __attribute__((target("avx2")))
 
 // Eight windows' entries of one table cell: at step 1 the next eight
 // entries; at step 2 every second of the next sixteen, in the order one
@@ -167,12 +170,11 @@ PERCEPT_AVX2 void CompiledCascade::block_lockstep(const IntegralImage& ii, cv::P
   }
 }
 
-#undef PERCEPT_AVX2
 #endif
 
 void CompiledCascade::stages_passed_block(const IntegralImage& ii, cv::Point o, int step, int count, int* passed) const {
   CV_DbgAssert(ii.stride() == stride_ && count > 0 && count <= kBlock && (step == 1 || step == 2));
-#ifdef PERCEPT_CASCADE_AVX2
+#ifdef PERCEPT_AVX2_CODE
   if (vectorised_) {
     if (step == 1) {
       block_lockstep<1>(ii, o, count, passed);

@@ -7,7 +7,7 @@ namespace percept::vision {
 bool avx2_enabled() {
   static const bool enabled = [] {
     if (std::getenv("PERCEPT_NO_AVX2") != nullptr) return false;
-#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+#ifdef PERCEPT_AVX2_CODE
     return __builtin_cpu_supports("avx2") != 0;
 #else
     return false;

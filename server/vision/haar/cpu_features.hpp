@@ -6,6 +6,16 @@
 // give the same results, so the two can be compared on one machine (the
 // unit tests run the vision tests both ways).
 
+// Where the compiler can put AVX2 code into a build for the baseline
+// processor (GCC or clang on x86), PERCEPT_AVX2_CODE is defined and
+// PERCEPT_AVX2 marks a function compiled for AVX2, to be called only where
+// avx2_enabled(). (Helpers need the mark too: a lambda inside such a
+// function does not inherit it.)
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+#define PERCEPT_AVX2_CODE 1
+#define PERCEPT_AVX2 __attribute__((target("avx2")))
+#endif
+
 namespace percept::vision {
 
 bool avx2_enabled();  // read once, on first use

@@ -10,17 +10,14 @@
 
 #include "vision/haar/cpu_features.hpp"
 
-#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
-#define PERCEPT_INTEGRAL_AVX2 1
+#ifdef PERCEPT_AVX2_CODE
 #include <immintrin.h>
 #endif
 
 namespace percept::vision {
 namespace {
 
-#ifdef PERCEPT_INTEGRAL_AVX2
-#define PERCEPT_AVX2 __attribute__((target("avx2")))
-
+#ifdef PERCEPT_AVX2_CODE
 // Running sums along eight lanes: each lane the sum of itself and those
 // before it, plus `carry` (the row's sum so far, in every lane).
 PERCEPT_AVX2 inline __m256i prefix8(__m256i v, __m256i carry) {
@@ -69,7 +66,6 @@ PERCEPT_AVX2 void tables_avx2(const cv::Mat& gray8, std::int32_t* sums, std::uin
   }
 }
 
-#undef PERCEPT_AVX2
 #endif
 
 }  // namespace
@@ -84,7 +80,7 @@ void IntegralImage::assign(const cv::Mat& gray8, int stride) {
   const auto cells = static_cast<std::size_t>(rows_ + 1) * static_cast<std::size_t>(stride_);
   sum_.resize(cells + kSlack);
   sqsum_.resize(cells + kSlack);
-  // With AVX2, both tables in one pass of our own (tables_avx2: 103 -> 45
+  // With AVX2, both tables in one pass of our own (tables_avx2: 103 -> 86
   // us for a 533x400 band). Else the sums by OpenCV's vectorised integral,
   // written straight into the table (a header on it of the image's size +
   // 1, so integral's create keeps it); the squares, which OpenCV would sum
@@ -94,7 +90,7 @@ void IntegralImage::assign(const cv::Mat& gray8, int stride) {
     std::fill(sqsum_.begin(), sqsum_.end(), 0u);
     return;
   }
-#ifdef PERCEPT_INTEGRAL_AVX2
+#ifdef PERCEPT_AVX2_CODE
   if (avx2_enabled()) {
     std::fill_n(sum_.begin(), stride_, 0);
     std::fill_n(sqsum_.begin(), stride_, 0u);
