@@ -14,13 +14,13 @@ model: cascade+svm
 dataset: build/datasets/train
 images: 1500
 positives: 3260
-training_seconds: 143.058
+training_seconds: 114.538
 stages_trained: 15
 features_used: 228
 svm_negatives: 2500
-svm_threshold: -0.165565
+svm_threshold: 0
 svm_held_out_hit_rate: 0.99
-svm_held_out_false_alarm: 0.038
+svm_held_out_false_alarm: 0.004
 settings:
   train:
     voc_names: teammate,opponent
@@ -41,6 +41,7 @@ settings:
     svm_positives: 2000
     svm_min_hit_rate: 0.99
     svm_window_px: 24
+    svm_grey_bins: 8
     min_box_px: 8
     margin: 0.15
     outside: 0.5

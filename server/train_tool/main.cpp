@@ -61,6 +61,7 @@ struct TrainSettings {
   std::uint32_t svm_positives = 2000;
   double svm_min_hit_rate = 0.99;
   std::uint32_t svm_window_px = 24;
+  std::uint32_t svm_grey_bins = 0;
   std::uint32_t min_box_px = 8;
   double margin = 0.15;
   double outside = 0;
@@ -98,6 +99,9 @@ struct TrainSettings {
     r.add("train.svm_window_px", &svm_window_px,
           "height of the window the SVM stage's features are taken from; its width follows train.window_aspect "
           "(both in 6 px HOG cells)");
+    r.add("train.svm_grey_bins", &svm_grey_bins,
+          "bins of a grey-level histogram among the SVM stage's features (2..32; 0: none): how light the window is, "
+          "which HOG and the chroma histogram do not see (robots: their dark bodies against grey obstacles)");
     r.add("train.min_box_px", &min_box_px, "objects smaller than this (height) are not used");
     r.add("train.margin", &margin, "crop margin round an object's box, as a fraction of its size");
     r.add("train.outside", &outside, "share of a crop that may pass the image edge (objects the edge cuts); 0: whole objects only");
@@ -308,7 +312,8 @@ int main(int argc, char** argv) {
       if (positives.size() > ts.svm_positives) positives.resize(ts.svm_positives);
       std::fprintf(stderr, "svm: %zu positives (of %zu cascade windows on objects and %zu object crops), %zu negatives "
                    "(the cascade's false alarms)\n", positives.size(), cw.hits.size(), set.colour_positives.size(), negatives.size());
-      vision::SvmStage svm(vision::feature_window(ts.window_aspect, static_cast<int>(ts.svm_window_px)));
+      vision::SvmStage svm(vision::feature_window(ts.window_aspect, static_cast<int>(ts.svm_window_px)),
+                           static_cast<int>(ts.svm_grey_bins));
       sr = svm.train(positives, negatives, ts.svm_min_hit_rate);
       std::fprintf(stderr, "svm: held out: hit rate %.4f, false alarms %.3f at threshold %.3f\n", sr.held_out_hit_rate,
                    sr.held_out_false_alarm, sr.threshold);

@@ -102,6 +102,56 @@ TEST(SvmStage, AWideFeatureWindowKeepsItsShapeThroughSaveAndLoad) {
   std::filesystem::remove(path);
 }
 
+// A dark cylinder and a light grey one of the same shape on the same
+// carpet: HOG (unsigned gradients, normalised per block) and the chroma
+// histogram see the same window, the grey histogram does not.
+cv::Mat body(bool dark, cv::RNG& rng) {
+  cv::Mat w(24, 24, CV_8UC3, cv::Scalar(70, 130 + rng.uniform(-10, 10), 70));
+  const int g = dark ? 130 - 85 + rng.uniform(-8, 8) : 130 + 85 + rng.uniform(-8, 8);
+  cv::rectangle(w, cv::Rect(5 + rng.uniform(-1, 2), 3 + rng.uniform(-1, 2), 14, 18), cv::Scalar(g, g, g), cv::FILLED);
+  return w;
+}
+
+double share_right(const SvmStage& svm, cv::RNG& rng) {
+  int right = 0;
+  for (int i = 0; i < 50; ++i) right += svm.accepts(body(true, rng)) + !svm.accepts(body(false, rng));
+  return right / 100.0;
+}
+
+TEST(SvmStage, TheGreyHistogramTellsADarkBodyFromALightOneOfTheSameShape) {
+  EXPECT_THROW(SvmStage(cv::Size(24, 24), 1), std::invalid_argument);
+  EXPECT_THROW(SvmStage(cv::Size(24, 24), 33), std::invalid_argument);
+  cv::RNG rng(11);
+  std::vector<cv::Mat> pos, neg;
+  for (int i = 0; i < 60; ++i) {
+    pos.push_back(body(true, rng));
+    neg.push_back(body(false, rng));
+  }
+  SvmStage plain, grey({24, 24}, 8);
+  const cv::Mat f = grey.features(pos[0]);
+  ASSERT_EQ(f.cols, plain.features(pos[0]).cols + 8);
+  // The histogram's shares: the body's pixels in its bin, the carpet's in
+  // its own (grey 0.114*70 + 0.587*130 + 0.299*70 = 105: bin 3).
+  double sum = 0;
+  for (int b = 0; b < 8; ++b) sum += f.at<float>(0, f.cols - 8 + b);
+  EXPECT_NEAR(sum, 1.0, 1e-5);
+  EXPECT_NEAR(f.at<float>(0, f.cols - 8 + 1), 14.0 * 18 / (24 * 24), 0.08);  // the body, grey ~45
+  EXPECT_GT(f.at<float>(0, f.cols - 8 + 3), 0.4);
+  plain.train(pos, neg, 0.9);
+  grey.train(pos, neg, 0.9);
+  cv::RNG probe(12);
+  EXPECT_LT(share_right(plain, probe), 0.8);
+  EXPECT_GE(share_right(grey, probe), 0.98);
+  // The file carries the bins.
+  const std::string path = (std::filesystem::temp_directory_path() / ("percept-svm-grey-" + std::to_string(::getpid()) + ".yml")).string();
+  grey.save(path);
+  SvmStage back;
+  back.load(path);
+  EXPECT_EQ(back.grey_bins(), 8);
+  EXPECT_FLOAT_EQ(static_cast<float>(back.decision(pos[1])), static_cast<float>(grey.decision(pos[1])));
+  std::filesystem::remove(path);
+}
+
 std::string load_error(const std::string& dir) {
   try {
     Detector::load(dir, {"ball"});

@@ -17,11 +17,13 @@ cv::Size feature_window(double aspect, int height_px) {
   return {cells(height_px * aspect), cells(height_px)};
 }
 
-SvmStage::SvmStage(cv::Size window)
-    : hog_(std::make_shared<const cv::HOGDescriptor>(window, cv::Size(12, 12), cv::Size(6, 6), cv::Size(6, 6), 9)) {
+SvmStage::SvmStage(cv::Size window, int grey_bins)
+    : hog_(std::make_shared<const cv::HOGDescriptor>(window, cv::Size(12, 12), cv::Size(6, 6), cv::Size(6, 6), 9)),
+      grey_bins_(grey_bins) {
   if (window.width < 12 || window.height < 12 || window.width % 6 || window.height % 6) {
     throw std::invalid_argument("SVM feature window must be 12 px or more a side, in steps of 6 px");
   }
+  if (grey_bins != 0 && (grey_bins < 2 || grey_bins > 32)) throw std::invalid_argument("SVM grey bins must be 0 or 2..32");
 }
 
 cv::Mat SvmStage::features(const cv::Mat& bgr) const {
@@ -40,9 +42,14 @@ cv::Mat SvmStage::features(const cv::Mat& bgr) const {
       hist[(p[1] >> 6) * 4 + (p[2] >> 6)] += share;
     }
   }
-  cv::Mat out(1, static_cast<int>(h.size()) + 16, CV_32F);
-  std::copy(h.begin(), h.end(), out.ptr<float>());
-  std::copy(hist, hist + 16, out.ptr<float>() + h.size());
+  cv::Mat out(1, static_cast<int>(h.size()) + 16 + grey_bins_, CV_32F, cv::Scalar(0));
+  float* o = out.ptr<float>();
+  std::copy(h.begin(), h.end(), o);
+  std::copy(hist, hist + 16, o + h.size());
+  float* levels = o + h.size() + 16;
+  for (int r = 0; grey_bins_ > 0 && r < grey.rows; ++r) {
+    for (int c = 0; c < grey.cols; ++c) levels[grey.at<std::uint8_t>(r, c) * grey_bins_ / 256] += share;
+  }
   return out;
 }
 
@@ -137,7 +144,7 @@ void SvmStage::save(const std::string& path) const {
   if (!fs.isOpened()) throw std::runtime_error(path + ": cannot write the SVM stage");
   svm_->write(fs);
   fs << "percept_decision_sign" << sign_ << "percept_threshold" << threshold_ << "percept_feature_window" << "["
-     << hog_->winSize.width << hog_->winSize.height << "]";
+     << hog_->winSize.width << hog_->winSize.height << "]" << "percept_grey_bins" << grey_bins_;
 }
 
 void SvmStage::load(const std::string& path) {
@@ -154,11 +161,12 @@ void SvmStage::load(const std::string& path) {
     if (!n.isSeq() || n.size() != 2) throw std::runtime_error(path + ": percept_feature_window must be [width, height]");
     window = {static_cast<int>(n[0]), static_cast<int>(n[1])};
   }
+  const int grey_bins = fs["percept_grey_bins"].empty() ? 0 : static_cast<int>(fs["percept_grey_bins"]);
   // Built aside and kept only when the whole file is right: a failed load
   // leaves this stage as it was.
   std::optional<SvmStage> next;
   try {
-    next.emplace(window);
+    next.emplace(window, grey_bins);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(path + ": " + e.what());
   }

@@ -10,7 +10,11 @@
 //   sample;
 // - a 4x4 histogram of Cr and Cb (16 values): the colour the grey cascade
 //   cannot see (an orange ball against orange-ish things off the field, the
-//   team colour of a robot's marker).
+//   team colour of a robot's marker);
+// - optionally (`grey_bins` > 0), a histogram of the grey levels: how light
+//   the window is, which HOG (normalised per block) and the chroma
+//   histogram cannot see. A robot's body is dark; the field's grey
+//   obstacles, of the same shape, are six times lighter.
 
 #include <memory>
 #include <string>
@@ -30,8 +34,10 @@ cv::Size feature_window(double aspect, int height_px = 24);
 
 class SvmStage {
  public:
-  explicit SvmStage(cv::Size feature_window = {24, 24});
+  // grey_bins: 0 (no grey histogram) or 2..32 bins over 0..255.
+  explicit SvmStage(cv::Size feature_window = {24, 24}, int grey_bins = 0);
   cv::Size window() const { return hog_->winSize; }
+  int grey_bins() const { return grey_bins_; }
   cv::Mat features(const cv::Mat& bgr_window) const;  // 1 x N, CV_32F
 
   // Trains with C and gamma cross-validated over a coarse grid
@@ -52,7 +58,8 @@ class SvmStage {
 
   void save(const std::string& path) const;
   // Throws std::runtime_error naming the file when it is missing or not an
-  // SVM. The feature window is the file's (24x24 for files without one).
+  // SVM. The feature window and grey bins are the file's (24x24 and none
+  // for files without them).
   void load(const std::string& path);
   bool trained() const { return svm_ && svm_->isTrained(); }
   int support_vectors() const { return static_cast<int>(sv_.rows()); }
@@ -65,6 +72,7 @@ class SvmStage {
   double raw_decision(const cv::Mat& features) const;
 
   std::shared_ptr<const cv::HOGDescriptor> hog_;
+  int grey_bins_ = 0;
   Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> sv_;
   Eigen::VectorXf sv_norm2_, alpha_;
   float gamma_ = 0, rho_ = 0;
