@@ -89,5 +89,54 @@ TEST(Detector, ARobotsMarkerSeenCloseIsNoGoal) {
   EXPECT_EQ(stats[0].edge_candidates, 0);
 }
 
+// The field's grey obstacle, of a robot's size and shape, where a robot
+// stands: the robot model finds the robot and not the obstacle (its SVM
+// stage sees how light the window is: svm_grey_bins).
+TEST(Detector, AGreyObstacleOfARobotsShapeIsNoRobot) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const sim::Renderer r({}, {}, sim::FieldSpec{});
+  for (const double ahead_cm : {60.0, 100.0, 160.0}) {
+    sim::World w;
+    w.self.pose = {-100, 0, 0};
+    w.self.tilt_deg = 20;
+    w.ball.pos_cm = {-150, 100};  // behind us
+    w.obstacles = {{{-100 + ahead_cm, 0}, 9, 15}};
+    const Eigen::Isometry3d pose = r.head().camera_in_robot(w.self.pan_deg, w.self.tilt_deg);
+    EXPECT_TRUE(detector.detect(r.render(w, {}, 1).image, DetectOptions{}, &pose).empty()) << ahead_cm << " cm ahead";
+    w.obstacles.clear();
+    w.robots.push_back({sim::Team::kBlue, 1, {-100 + ahead_cm, 0, 180}, {}});
+    EXPECT_EQ(detector.detect(r.render(w, {}, 1).image, DetectOptions{}, &pose).size(), 1u) << ahead_cm << " cm ahead";
+  }
+}
+
+// A blue robot close in front, a yellow one behind it and to the side,
+// whose top (and marker) the image's top edge cuts: the window on the one
+// behind takes in the blue marker in front, over the front body's columns.
+// It is read with the front robot's box painted over, so the robot behind
+// is reported with its team unknown, not as blue.
+TEST(Detector, ARobotBehindIsNotGivenTheMarkerOfTheOneInFront) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const sim::Renderer r({}, {}, sim::FieldSpec{});
+  sim::World w;
+  w.self.pose = {-100, 0, 0};
+  w.self.tilt_deg = 40;
+  w.ball.pos_cm = {-150, 100};
+  w.robots.push_back({sim::Team::kBlue, 1, {-60, 0, 180}, {}});
+  w.robots.push_back({sim::Team::kYellow, 2, {-35, 16, 180}, {}});
+  const auto frame = r.render(w, {}, 1);
+  const auto behind = std::find_if(frame.objects.begin(), frame.objects.end(), [](const auto& o) { return o.team == sim::Team::kYellow && o.kind != sim::Kind::kGoal && o.kind != sim::Kind::kBall; });
+  ASSERT_NE(behind, frame.objects.end());
+  ASSERT_EQ(behind->box.y, 0);
+  ASSERT_EQ(behind->marker_pixels, 0) << "its marker out of view";
+  const Eigen::Isometry3d pose = r.head().camera_in_robot(w.self.pan_deg, w.self.tilt_deg);
+  auto found = detector.detect(frame.image, DetectOptions{}, &pose);
+  ASSERT_EQ(found.size(), 2u);
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.box.br().y > b.box.br().y; });
+  EXPECT_EQ(found[0].team, "blue");
+  EXPECT_GT(found[1].box.x + found[1].box.width, behind->box.x);
+  EXPECT_LT(found[1].box.x, behind->box.x + behind->box.width);
+  EXPECT_EQ(found[1].team, "") << "not the front robot's blue";
+}
+
 }  // namespace
 }  // namespace percept::vision

@@ -84,8 +84,13 @@ Detector Detector::load(const std::string& dir, const std::vector<std::string>& 
 namespace {
 
 // Non-maximum suppression: best score first, dropping any window that
-// overlaps a kept one by IoU > 0.3 or lies mostly (60 %) inside it.
-std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, const std::vector<double>& scores) {
+// overlaps a kept one by IoU > 0.3, or that lies mostly (60 %) inside it or
+// it inside this one, unless this one has more than twice its `support`
+// (windows grouped): a window of two on the part of a robot behind that
+// shows beside the one in front, inside the front one's window of thirty,
+// must not drop the front one.
+std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, const std::vector<double>& scores,
+                                           const std::vector<int>& support) {
   std::vector<std::size_t> order(boxes.size()), kept;
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] > scores[b]; });
@@ -94,7 +99,8 @@ std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, c
     for (const std::size_t k : kept) {
       const double inter = (boxes[i] & boxes[k]).area();
       const double uni = boxes[i].area() + boxes[k].area() - inter;
-      if (inter > 0.3 * uni || inter > 0.6 * std::min(boxes[i].area(), boxes[k].area())) clear = false;
+      const bool inside = inter > 0.6 * std::min(boxes[i].area(), boxes[k].area());
+      if (inter > 0.3 * uni || (inside && support[k] * 2 >= support[i])) clear = false;
     }
     if (clear) kept.push_back(i);
   }
@@ -119,6 +125,48 @@ void add_edge_regions(const ClassModel& m, const cv::Mat& channel, const cv::Mat
     groups.push_back(window);
     counts.push_back(1);
     ++stats.edge_candidates;
+  }
+}
+
+// Each detection's team, from its window (`windows[i]` for detection
+// first + i). For robots (their marker's colour), a robot in front of this one (lower in the image: nearer, on
+// the floor) may show its own marker inside this one's window, over the
+// columns of its body: its box is painted over in a body's dark grey (what
+// stands there, without the colour) before the window is read.
+constexpr int kBodyGrey = 40;
+
+// `box` (inside `image`), run on to `window`'s sides where it touches the
+// image's edge: a window past the edge repeats the edge's pixels
+// (shrunk_window), those of the box among them.
+cv::Rect past_edges(const cv::Rect& box, const cv::Rect& image, const cv::Rect& window) {
+  int x0 = box.x, y0 = box.y, x1 = box.br().x, y1 = box.br().y;
+  if (x0 <= image.x) x0 = std::min(x0, window.x);
+  if (y0 <= image.y) y0 = std::min(y0, window.y);
+  if (x1 >= image.br().x) x1 = std::max(x1, window.br().x);
+  if (y1 >= image.br().y) y1 = std::max(y1, window.br().y);
+  return {cv::Point(x0, y0), cv::Point(x1, y1)};
+}
+
+void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vector<cv::Rect>& windows,
+                std::vector<Detection>& dets, std::size_t first) {
+  const cv::Size reader(TeamClassifier::kReaderPx, TeamClassifier::kReaderPx);
+  const cv::Rect image({0, 0}, bgr.size());
+  for (std::size_t i = first; i < dets.size(); ++i) {
+    const cv::Rect& w = windows[i - first];
+    cv::Mat pixels = shrunk_window(bgr, w, reader);
+    bool painted = false;
+    for (std::size_t k = first; team.kind() == TeamFeatures::kMarker && k < dets.size(); ++k) {
+      const cv::Rect hides = past_edges(dets[k].box, image, w) & w;
+      if (k == i || dets[k].box.br().y <= dets[i].box.br().y || hides.empty()) continue;
+      if (!painted) pixels = pixels.clone();  // not the frame's own pixels
+      painted = true;
+      const double sx = static_cast<double>(pixels.cols) / w.width, sy = static_cast<double>(pixels.rows) / w.height;
+      const cv::Rect in_window(cv::Point(static_cast<int>((hides.x - w.x) * sx), static_cast<int>((hides.y - w.y) * sy)),
+                               cv::Point(static_cast<int>(std::ceil((hides.br().x - w.x) * sx)),
+                                         static_cast<int>(std::ceil((hides.br().y - w.y) * sy))));
+      pixels(in_window & cv::Rect({0, 0}, pixels.size())).setTo(cv::Scalar::all(kBodyGrey));
+    }
+    dets[i].team = team.classify(pixels);
   }
 }
 
@@ -204,12 +252,14 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     }
     std::vector<cv::Rect> kept;
     std::vector<double> scores;
+    std::vector<int> support;
     for (std::size_t g = 0; g < groups.size(); ++g) {
       // The cascade alone ranks its groups by how many windows agree.
       const double d = o.svm_stage ? m.svm.decision(shrunk_window(bgr, groups[g], m.svm.window())) : counts[g];
       if (d > 0) {
         kept.push_back(groups[g]);
         scores.push_back(d);
+        support.push_back(counts[g]);
       }
     }
     const auto t2 = std::chrono::steady_clock::now();
@@ -218,7 +268,8 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     ms.cascade_accepted = static_cast<long>(groups.size()) - ms.edge_candidates;
     ms.svm_rejected = static_cast<long>(groups.size() - kept.size());
     const std::size_t first = out.size();
-    for (const std::size_t i : suppress_overlaps(kept, scores)) {
+    std::vector<cv::Rect> team_windows;  // per detection from `first`
+    for (const std::size_t i : suppress_overlaps(kept, scores, support)) {
       Detection d;
       d.cls = m.info.cls;
       d.box = object_box(kept[i], m.info.margin) & image;
@@ -233,9 +284,10 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       d.centroid = {d.box.x + d.box.width / 2.0, d.box.y + d.box.height / 2.0};
       d.confidence = o.svm_stage ? SvmStage::confidence(scores[i]) : 0.5;
       if (d.confidence < o.min_confidence) continue;
-      if (m.team) d.team = m.team->classify(shrunk_window(bgr, kept[i], {TeamClassifier::kReaderPx, TeamClassifier::kReaderPx}));
       out.push_back(d);
+      team_windows.push_back(kept[i]);
     }
+    if (m.team) read_teams(*m.team, bgr, team_windows, out, first);
     if (m.info.one_per_team) merge_per_team(out, first);
     ms.post_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t2).count();
     if (stats) stats->push_back(std::move(ms));

@@ -1,6 +1,7 @@
 #include "vision/detector/team_classifier.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
@@ -12,6 +13,10 @@
 namespace percept::vision {
 
 namespace {
+
+// A robot's body is dark grey: within this of neutral in |Cr - 128| +
+// |Cb - 128| (the simulator's bodies are within 6; a blue goal is 50 off).
+constexpr int kMaxBodyChroma = 24;
 
 // The pixels where the colour is, in YCrCb.
 std::vector<cv::Vec3b> colour_region(const cv::Mat& bgr, TeamFeatures kind, double margin) {
@@ -30,8 +35,9 @@ std::vector<cv::Vec3b> colour_region(const cv::Mat& bgr, TeamFeatures kind, doub
   }
   // kMarker: the object's box in the window (the window less its margin);
   // the dark body is the darker part of the window by Otsu's threshold on
-  // Y, and its columns are those it fills half of the box's lower half in
-  // (a robot behind stands higher, its body not there). The marker is from
+  // Y that is grey (kMaxBodyChroma), and its columns are those it fills
+  // half of the box's lower half in (a robot behind stands higher, its body
+  // not there). The marker is from
   // just above the box top to 45 % of the way down.
   // At the window's own resolution up to 96 px: a marker seen edge-on is a
   // line a pixel or two high, which shrinking would blend into the body.
@@ -41,6 +47,13 @@ std::vector<cv::Vec3b> colour_region(const cv::Mat& bgr, TeamFeatures kind, doub
   cv::cvtColor(w, ycc, cv::COLOR_BGR2YCrCb);
   cv::extractChannel(ycc, y, 0);
   cv::threshold(y, dark, 0, 1, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
+  // The body is grey too (a blue goal behind, dark in Y as well, is not).
+  for (int r = 0; r < kSide; ++r) {
+    for (int c = 0; c < kSide; ++c) {
+      const cv::Vec3b& p = ycc.at<cv::Vec3b>(r, c);
+      if (std::abs(p[1] - 128) + std::abs(p[2] - 128) > kMaxBodyChroma) dark.at<std::uint8_t>(r, c) = 0;
+    }
+  }
   const cv::Rect box = object_box({0, 0, kSide, kSide}, margin);
   const int lower = box.y + box.height / 2, bottom = std::min(kSide, box.y + box.height);
   for (int c = std::max(0, box.x); c < std::min(kSide, box.x + box.width); ++c) {
