@@ -135,6 +135,23 @@ TEST(RefineColour, ARobotsMarkerBesideTheGoalJoinsItsBoxOnlyWhenNotSeenOnTheDark
   EXPECT_NEAR(r->br().x, 160, 4) << "the goal's right part beside the robot in front still joins, the marker does not";
 }
 
+// A window on a robot's marker alone, seen close (of the blue goal's
+// colour, ringed by the robot's dark top face): no goal, when the grey
+// plane shows the body.
+TEST(RefineColour, AWindowOnARobotsMarkerAloneIsNoGoal) {
+  cv::Mat cb(120, 200, CV_8UC1, cv::Scalar(128));
+  cb.rowRange(70, 120).setTo(105);                                          // carpet
+  cv::ellipse(cb, {100, 40}, {34, 10}, 0, 0, 360, cv::Scalar(200), cv::FILLED);  // the marker
+  cv::Mat grey(cb.size(), CV_8UC1, cv::Scalar(150));
+  grey(cv::Rect(50, 24, 100, 80)).setTo(40);  // the body and its top face
+  cv::ellipse(grey, {100, 40}, {34, 10}, 0, 0, 360, cv::Scalar(90), cv::FILLED);
+  const cv::Rect window(60, 20, 80, 40);
+  const auto blind = refine_colour(cb, window);
+  ASSERT_TRUE(blind) << "without the grey plane it is a strong colour like a goal's";
+  EXPECT_NEAR(blind->width, 68, 4);
+  EXPECT_FALSE(refine_colour(cb, window, grey));
+}
+
 TEST(RefineColour, CarpetWithALittleYellowInItIsNoGoal) {
   // Carpet (28 below neutral) and a small patch of a marker's yellow: the
   // part below neutral averages 32 off, a colour above neutral but not

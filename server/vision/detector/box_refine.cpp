@@ -143,28 +143,34 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
     for (int col = touched.x; col < touched.br().x; ++col) touches[static_cast<std::size_t>(labels.at<int>(r, col))] = true;
   }
   const auto grow = [&](int i) { box |= quarter.to_image(component_box(stats, i)) & cv::Rect({0, 0}, chroma.size()); };
+  cv::Mat grey_quarter;  // made on first use
+  const auto on_body = [&](int i) {
+    if (grey.empty()) return false;
+    if (grey_quarter.empty()) area_resize(grey, grey_quarter, quarter.pixels.size());
+    return on_dark_body(labels, i, component_box(stats, i), grey_quarter);
+  };
   int touched_area = 0;
+  bool all_on_body = true;
   for (int i = 1; i < m; ++i) {
     if (!touches[static_cast<std::size_t>(i)]) continue;
     grow(i);
     touched_area = std::max(touched_area, stats.at<int>(i, cv::CC_STAT_AREA));
+    all_on_body = all_on_body && on_body(i);
   }
+  // Only robots' markers (of the goals' colours, on their dark bodies): no goal.
+  if (touched_area > 0 && all_on_body) return std::nullopt;
   // A robot or an obstacle in front splits a goal into parts side by side:
   // the regions of its colour at least a quarter the size of the part found
   // whose rows overlap its rows by a third of the lower of the two are the
   // rest of it (a robot's marker, a thin ellipse, is smaller; the goal's
   // nearer side reaches lower than the part behind).
   const cv::Rect rows = box;
-  cv::Mat grey_quarter;  // made on first use
   for (int i = 1; i < m; ++i) {
     if (touches[static_cast<std::size_t>(i)] || stats.at<int>(i, cv::CC_STAT_AREA) * 4 < touched_area) continue;
     const cv::Rect region = quarter.to_image(component_box(stats, i));
     const int top = std::max(region.y, rows.y), bottom = std::min(region.br().y, rows.br().y);
     if ((bottom - top) * 3 < std::min(region.height, rows.height)) continue;
-    if (!grey.empty()) {
-      if (grey_quarter.empty()) area_resize(grey, grey_quarter, quarter.pixels.size());
-      if (on_dark_body(labels, i, component_box(stats, i), grey_quarter)) continue;
-    }
+    if (on_body(i)) continue;
     grow(i);
   }
   return box;

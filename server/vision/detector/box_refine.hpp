@@ -38,7 +38,8 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
 // carpet lies too, 23 off) or not clearly apart from the rest (under 30:
 // the carpet against a white line or a robot). `grey`, the frame's
 // grey plane, if given: regions of the colour on a robot's dark body (its
-// team marker: on_dark_body, edge_regions.hpp) join no goal's box.
+// team marker: on_dark_body, edge_regions.hpp) join no goal's box, and a
+// window whose colour is all on dark bodies gives none (nullopt).
 std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window, const cv::Mat& grey = {});
 
 }  // namespace percept::vision
