@@ -128,11 +128,8 @@ void add_edge_regions(const ClassModel& m, const cv::Mat& channel, const cv::Mat
   }
 }
 
-// Each detection's team, from its window (`windows[i]` for detection
-// first + i). For robots (their marker's colour), a robot in front of this one (lower in the image: nearer, on
-// the floor) may show its own marker inside this one's window, over the
-// columns of its body: its box is painted over in a body's dark grey (what
-// stands there, without the colour) before the window is read.
+// A body's dark grey: what stands where a robot in front is, without its
+// marker's colour (read_teams).
 constexpr int kBodyGrey = 40;
 
 // `box` (inside `image`), run on to `window`'s sides where it touches the
@@ -147,6 +144,11 @@ cv::Rect past_edges(const cv::Rect& box, const cv::Rect& image, const cv::Rect& 
   return {cv::Point(x0, y0), cv::Point(x1, y1)};
 }
 
+// Each detection's team, from its window (`windows[i]` for detection
+// first + i). For robots (the colour of their marker), a robot in front
+// of this one (lower in the image: nearer, on the floor) may show its own
+// marker inside this one's window, over the columns of its body: its box
+// is painted over in kBodyGrey before the window is read.
 void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vector<cv::Rect>& windows,
                 std::vector<Detection>& dets, std::size_t first) {
   const cv::Size reader(TeamClassifier::kReaderPx, TeamClassifier::kReaderPx);
@@ -155,7 +157,8 @@ void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vecto
     const cv::Rect& w = windows[i - first];
     cv::Mat pixels = shrunk_window(bgr, w, reader);
     bool painted = false;
-    for (std::size_t k = first; team.kind() == TeamFeatures::kMarker && k < dets.size(); ++k) {
+    const bool markers = team.kind() == TeamFeatures::kMarker;
+    for (std::size_t k = first; markers && k < dets.size(); ++k) {
       const cv::Rect hides = past_edges(dets[k].box, image, w) & w;
       if (k == i || dets[k].box.br().y <= dets[i].box.br().y || hides.empty()) continue;
       if (!painted) pixels = pixels.clone();  // not the frame's own pixels

@@ -37,8 +37,8 @@ std::vector<cv::Vec3b> colour_region(const cv::Mat& bgr, TeamFeatures kind, doub
   // the dark body is the darker part of the window by Otsu's threshold on
   // Y that is grey (kMaxBodyChroma), and its columns are those it fills
   // half of the box's lower half in (a robot behind stands higher, its body
-  // not there). The marker is from
-  // just above the box top to 45 % of the way down.
+  // not there). The marker is from just above the box top to 45 % of the
+  // way down.
   // At the window's own resolution up to 96 px: a marker seen edge-on is a
   // line a pixel or two high, which shrinking would blend into the body.
   const int kSide = std::clamp(bgr.rows, 40, TeamClassifier::kReaderPx);
