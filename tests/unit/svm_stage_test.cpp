@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <opencv2/imgproc.hpp>
 
@@ -149,6 +150,31 @@ TEST(SvmStage, TheGreyHistogramTellsADarkBodyFromALightOneOfTheSameShape) {
   back.load(path);
   EXPECT_EQ(back.grey_bins(), 8);
   EXPECT_FLOAT_EQ(static_cast<float>(back.decision(pos[1])), static_cast<float>(grey.decision(pos[1])));
+  // A file whose bins are out of range, or do not fit its SVM, is refused by name.
+  const auto refused = [&](const std::string& bins) {
+    std::string text;
+    {
+      std::ifstream in(path);
+      text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const std::size_t at = text.find("percept_grey_bins: 8");
+    if (at == std::string::npos) return std::string("(no percept_grey_bins in the file)");
+    text.replace(at, 20, "percept_grey_bins: " + bins);
+    const std::string bad = path + ".bad.yml";
+    std::ofstream(bad) << text;
+    try {
+      SvmStage s;
+      s.load(bad);
+    } catch (const std::runtime_error& e) {
+      std::filesystem::remove(bad);
+      return std::string(e.what());
+    }
+    std::filesystem::remove(bad);
+    return std::string("(loaded)");
+  };
+  EXPECT_NE(refused("40").find("grey bins"), std::string::npos) << refused("40");
+  EXPECT_NE(refused("4").find("not an SVM stage for these window features"), std::string::npos) << refused("4");
+  EXPECT_NE(refused("40").find(path), std::string::npos);
   std::filesystem::remove(path);
 }
 
