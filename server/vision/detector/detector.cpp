@@ -144,6 +144,20 @@ cv::Rect past_edges(const cv::Rect& box, const cv::Rect& image, const cv::Rect& 
   return {cv::Point(x0, y0), cv::Point(x1, y1)};
 }
 
+// Where a detection's team is read. A goal's colour, from the crop round
+// its box as refined, as the team classifier learnt it: the cascade's
+// window may sit on another part of the goal, or off it (on the second
+// held-out set: goal false alarms 0.017 -> 0.014 per frame, as goals of one
+// team are merged). A robot's marker, from the cascade's window: the box
+// of a robot half hidden behind another may take in the one in front
+// (from the box, the right team for 98.56 % instead of 99.00 % on the
+// first held-out set, 97.82 % instead of 97.53 % on the second).
+cv::Rect team_window(const ClassModel& m, const cv::Rect& window, const cv::Rect& box, cv::Size image) {
+  if (!m.team || m.team->kind() != TeamFeatures::kObject) return window;
+  const double aspect = static_cast<double>(m.cascade.window.width) / m.cascade.window.height;
+  return object_crop(box, {box.x + box.width / 2, box.y + box.height / 2}, m.info.margin, image, 1.0, aspect).value_or(window);
+}
+
 // Each detection's team, from its window (`windows[i]` for detection
 // first + i). For robots (the colour of their marker), a robot in front
 // of this one (lower in the image: nearer, on the floor) may show its own
@@ -288,7 +302,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       d.confidence = o.svm_stage ? SvmStage::confidence(scores[i]) : 0.5;
       if (d.confidence < o.min_confidence) continue;
       out.push_back(d);
-      team_windows.push_back(kept[i]);
+      team_windows.push_back(team_window(m, kept[i], d.box, bgr.size()));
     }
     if (m.team) read_teams(*m.team, bgr, team_windows, out, first);
     if (m.info.one_per_team) merge_per_team(out, first);
