@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 
 #include <opencv2/imgproc.hpp>
@@ -210,6 +211,34 @@ TEST(MergePerTeam, OneDetectionPerTeamTheUnionOfItsParts) {
   EXPECT_DOUBLE_EQ(d[1].confidence, 0.9);
   EXPECT_DOUBLE_EQ(d[1].centroid.x, 35);
   EXPECT_EQ(d[2].team, "blue");
+}
+
+TEST(KeepOneClassPerObject, OfTwoModelsOnOneObjectTheSurerStays) {
+  std::vector<Detection> d(5);
+  d[0].cls = "ball";
+  d[0].box = {600, 100, 40, 40};
+  d[0].confidence = 0.9;
+  d[1].cls = "goal";  // on the same ball, less sure: goes
+  d[1].box = {602, 98, 38, 44};
+  d[1].confidence = 0.7;
+  d[2].cls = "goal";  // a goal behind a ball, overlapping it little: stays
+  d[2].box = {300, 50, 200, 60};
+  d[3].cls = "ball";
+  d[3].box = {320, 60, 30, 30};
+  d[4].cls = "ball";  // two of one model: not this rule's to decide
+  d[4].box = {322, 60, 30, 30};
+  keep_one_class_per_object(d);
+  ASSERT_EQ(d.size(), 4u);
+  EXPECT_EQ(d[0].cls, "ball");
+  EXPECT_EQ(d[1].box, cv::Rect(300, 50, 200, 60));
+  EXPECT_EQ(d[3].box, cv::Rect(322, 60, 30, 30));
+  d[0].confidence = 0.5;  // now the goal is surer
+  d.push_back(d[0]);
+  d.back().cls = "goal";
+  d.back().confidence = 0.6;
+  keep_one_class_per_object(d);
+  EXPECT_EQ(std::count_if(d.begin(), d.end(), [](const Detection& x) { return x.box == cv::Rect(600, 100, 40, 40); }), 1);
+  EXPECT_EQ(std::find_if(d.begin(), d.end(), [](const Detection& x) { return x.box == cv::Rect(600, 100, 40, 40); })->cls, "goal");
 }
 
 }  // namespace

@@ -189,6 +189,23 @@ void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vecto
 
 }  // namespace
 
+void keep_one_class_per_object(std::vector<Detection>& dets) {
+  std::vector<bool> drop(dets.size(), false);
+  for (std::size_t i = 0; i < dets.size(); ++i) {
+    for (std::size_t k = i + 1; k < dets.size(); ++k) {
+      if (dets[i].cls == dets[k].cls) continue;
+      const double inter = (dets[i].box & dets[k].box).area();
+      if (inter <= 0.5 * (dets[i].box.area() + dets[k].box.area() - inter)) continue;
+      drop[dets[i].confidence < dets[k].confidence ? i : k] = true;
+    }
+  }
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < dets.size(); ++i) {
+    if (!drop[i]) dets[n++] = dets[i];
+  }
+  dets.resize(n);
+}
+
 void merge_per_team(std::vector<Detection>& dets, std::size_t first) {
   std::vector<Detection> merged;
   for (std::size_t i = first; i < dets.size(); ++i) {
@@ -309,6 +326,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     ms.post_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t2).count();
     if (stats) stats->push_back(std::move(ms));
   }
+  keep_one_class_per_object(out);
   return out;
 }
 

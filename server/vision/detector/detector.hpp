@@ -104,6 +104,12 @@ struct DetectOptions {
 // their boxes, at the best confidence (ModelInfo::one_per_team).
 void merge_per_team(std::vector<Detection>& detections, std::size_t first);
 
+// One object, one class: of two detections of different models whose
+// boxes overlap by IoU > 0.5, the less sure goes (a ball cut by the
+// image's edge is a region of the yellow goal's Cb too). Detector::detect
+// does this last.
+void keep_one_class_per_object(std::vector<Detection>& detections);
+
 class Detector {
  public:
   // Loads <dir>/<model>/ for each model; throws std::runtime_error naming
