@@ -124,7 +124,9 @@ TEST(Detector, ARobotBehindIsNotGivenTheMarkerOfTheOneInFront) {
   w.robots.push_back({sim::Team::kBlue, 1, {-60, 0, 180}, {}});
   w.robots.push_back({sim::Team::kYellow, 2, {-35, 16, 180}, {}});
   const auto frame = r.render(w, {}, 1);
-  const auto behind = std::find_if(frame.objects.begin(), frame.objects.end(), [](const auto& o) { return o.team == sim::Team::kYellow && o.kind != sim::Kind::kGoal && o.kind != sim::Kind::kBall; });
+  const auto behind = std::find_if(frame.objects.begin(), frame.objects.end(), [](const auto& o) {
+    return o.team == sim::Team::kYellow && (o.kind == sim::Kind::kTeammate || o.kind == sim::Kind::kOpponent);
+  });
   ASSERT_NE(behind, frame.objects.end());
   ASSERT_EQ(behind->box.y, 0);
   ASSERT_EQ(behind->marker_pixels, 0) << "its marker out of view";
