@@ -241,5 +241,36 @@ TEST(KeepOneClassPerObject, OfTwoModelsOnOneObjectTheSurerStays) {
   EXPECT_EQ(std::find_if(d.begin(), d.end(), [](const Detection& x) { return x.box == cv::Rect(600, 100, 40, 40); })->cls, "goal");
 }
 
+TEST(DropGoalsOnRobots, AGoalMostlyInsideARobotsBoxGoes) {
+  std::vector<Detection> d(5);
+  d[0].cls = "robot";
+  d[0].box = {100, 50, 200, 200};
+  d[1].cls = "goal";  // the marker on its top: inside
+  d[1].box = {150, 60, 100, 30};
+  d[2].cls = "goal";  // a goal seen behind it, reaching past it: half out
+  d[2].box = {250, 30, 200, 60};
+  d[3].cls = "goal";  // a goal clear of every robot
+  d[3].box = {400, 200, 150, 50};
+  d[4].cls = "ball";  // a ball in front of the robot is not this rule's
+  d[4].box = {150, 200, 30, 30};
+  drop_goals_on_robots(d);
+  ASSERT_EQ(d.size(), 4u);
+  EXPECT_EQ(d[0].cls, "robot");
+  EXPECT_EQ(d[1].box, cv::Rect(250, 30, 200, 60));
+  EXPECT_EQ(d[2].box, cv::Rect(400, 200, 150, 50));
+  EXPECT_EQ(d[3].cls, "ball");
+  // Just under kInsideRobot inside: stays.
+  std::vector<Detection> e(2);
+  e[0].cls = "robot";
+  e[0].box = {0, 0, 100, 100};
+  e[1].cls = "goal";
+  e[1].box = {100 - static_cast<int>(kInsideRobot * 100) + 1, 10, 100, 20};
+  drop_goals_on_robots(e);
+  EXPECT_EQ(e.size(), 2u);
+  e[1].box.x -= 1;
+  drop_goals_on_robots(e);
+  EXPECT_EQ(e.size(), 1u);
+}
+
 }  // namespace
 }  // namespace percept::vision

@@ -5,6 +5,7 @@
 
 #include "eval_tool/detection_eval.hpp"
 #include "render/renderer.hpp"
+#include "world/world_generator.hpp"
 #include "vision/detector/channel.hpp"
 #include "vision/detector/detector.hpp"
 #include "vision/detector/edge_regions.hpp"
@@ -87,6 +88,37 @@ TEST(Detector, ARobotsMarkerSeenCloseIsNoGoal) {
   EXPECT_TRUE(detector.detect(frame.image, DetectOptions{}, &pose, &stats).empty());
   ASSERT_EQ(stats.size(), 1u);
   EXPECT_EQ(stats[0].edge_candidates, 0);
+}
+
+// Two random scenes of the second held-out set (percept-sim dataset seed
+// 991: images 418 and 583) with a yellow robot close in front, its marker
+// wholly in view: the goal model alone takes the marker for a goal; with
+// the robot model beside it the marker, inside the robot's box, is no goal
+// (drop_goals_on_robots), and the robot is found.
+TEST(Detector, AMarkerInsideARobotsBoxIsNoGoal) {
+  const Detector goals = Detector::load(PERCEPT_SOURCE_DIR "/models", {"goal"});
+  const Detector both = Detector::load(PERCEPT_SOURCE_DIR "/models", {"goal", "robot"});
+  const sim::Renderer r({}, {}, sim::FieldSpec{}, 991);  // as percept-sim dataset --set seed=991
+  DetectOptions o;  // perceptd's scan
+  o.scan.min_size = {10, 10};
+  o.scan.scale_factor = 1.15;
+  o.scan.min_neighbors = 1;
+  for (const auto& [image, lux] : {std::pair{418, 920.0}, std::pair{583, 660.0}}) {
+    const std::uint64_t seed = 991ULL * 1'000'003ULL + static_cast<std::uint64_t>(image);
+    const sim::World w = sim::random_world(seed, {}, sim::FieldSpec{});
+    sim::RenderOptions ro;
+    ro.lux = lux;
+    const auto frame = r.render(w, ro, seed);
+    const Eigen::Isometry3d pose = r.head().camera_in_robot(w.self.pan_deg, w.self.tilt_deg);
+    const auto alone = goals.detect(frame.image, o, &pose);
+    ASSERT_EQ(alone.size(), 1u) << "image " << image << ": the marker taken for a goal";
+    const auto found = both.detect(frame.image, o, &pose);
+    EXPECT_TRUE(std::none_of(found.begin(), found.end(), [](const Detection& d) { return d.cls == "goal"; })) << image;
+    const auto robot = std::find_if(found.begin(), found.end(), [](const Detection& d) { return d.cls == "robot"; });
+    ASSERT_NE(robot, found.end()) << image;
+    EXPECT_GE((alone[0].box & robot->box).area(), kInsideRobot * alone[0].box.area()) << image;
+    EXPECT_EQ(robot->team, "yellow") << image;
+  }
 }
 
 // The field's grey obstacle, of a robot's size and shape, where a robot

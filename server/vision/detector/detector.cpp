@@ -187,6 +187,15 @@ void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vecto
   }
 }
 
+// The detections not marked, in their order.
+void erase_marked(std::vector<Detection>& dets, const std::vector<bool>& drop) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < dets.size(); ++i) {
+    if (!drop[i]) dets[n++] = dets[i];
+  }
+  dets.resize(n);
+}
+
 }  // namespace
 
 void keep_one_class_per_object(std::vector<Detection>& dets) {
@@ -199,11 +208,18 @@ void keep_one_class_per_object(std::vector<Detection>& dets) {
       drop[dets[i].confidence < dets[k].confidence ? i : k] = true;
     }
   }
-  std::size_t n = 0;
+  erase_marked(dets, drop);
+}
+
+void drop_goals_on_robots(std::vector<Detection>& dets) {
+  std::vector<bool> drop(dets.size(), false);
   for (std::size_t i = 0; i < dets.size(); ++i) {
-    if (!drop[i]) dets[n++] = dets[i];
+    if (dets[i].cls != "goal") continue;
+    for (const Detection& r : dets) {
+      if (r.cls == "robot" && (dets[i].box & r.box).area() >= kInsideRobot * dets[i].box.area()) drop[i] = true;
+    }
   }
-  dets.resize(n);
+  erase_marked(dets, drop);
 }
 
 void merge_per_team(std::vector<Detection>& dets, std::size_t first) {
@@ -327,6 +343,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     if (stats) stats->push_back(std::move(ms));
   }
   keep_one_class_per_object(out);
+  drop_goals_on_robots(out);
   return out;
 }
 

@@ -110,6 +110,14 @@ void merge_per_team(std::vector<Detection>& detections, std::size_t first);
 // does this last.
 void keep_one_class_per_object(std::vector<Detection>& detections);
 
+// A goal whose box lies mostly (kInsideRobot of it) inside a robot's box
+// is that robot's team marker, seen close: a goal stands behind a robot,
+// not in it, and shows round it. (Reaching above the robot's box too, for
+// a marker standing out of it, lost goals seen over robots.)
+// Detector::detect does this after keep_one_class_per_object.
+constexpr double kInsideRobot = 0.7;
+void drop_goals_on_robots(std::vector<Detection>& detections);
+
 class Detector {
  public:
   // Loads <dir>/<model>/ for each model; throws std::runtime_error naming
