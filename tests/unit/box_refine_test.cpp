@@ -153,6 +153,29 @@ TEST(RefineColour, AWindowOnARobotsMarkerAloneIsNoGoal) {
   EXPECT_FALSE(refine_colour(cb, window, grey));
 }
 
+// The goal scene's yellow goal (Cr 142), and an orange obstacle (Cb as
+// yellow's, Cr 156) beside it on the wall, the window on both: with the
+// Cr plane the obstacle joins no goal's box, and a window on the obstacle alone gives none.
+TEST(RefineColour, OrangeBesideAYellowGoalIsNotOfIt) {
+  cv::Mat cb = goal_scene();
+  cb(cv::Rect(168, 44, 28, 20)).setTo(58);  // the obstacle, just right of the goal
+  cv::Mat cr(cb.size(), CV_8UC1, cv::Scalar(128));
+  cr(cv::Rect(40, 40, 120, 36)).setTo(142);
+  cr(cv::Rect(168, 44, 28, 20)).setTo(156);
+  const cv::Rect window(30, 20, 150, 60);
+  const auto blind = refine_colour(cb, window);
+  ASSERT_TRUE(blind);
+  EXPECT_NEAR(blind->br().x, 196, 4) << "without Cr the obstacle is the goal's colour";
+  const auto r = refine_colour(cb, window, {}, cr);
+  ASSERT_TRUE(r);
+  expect_corners_near(*r, cv::Rect(40, 40, 120, 36), 4);
+  EXPECT_FALSE(refine_colour(cb, cv::Rect(164, 30, 36, 40), {}, cr)) << "the obstacle alone";
+  EXPECT_TRUE(refine_colour(cb, cv::Rect(164, 30, 36, 40)));
+  // Blue goals are above neutral in Cb: Cr is not asked.
+  const cv::Mat blue = 256 - cb;
+  EXPECT_TRUE(refine_colour(blue, cv::Rect(164, 30, 36, 40), {}, cr));
+}
+
 TEST(RefineColour, CarpetWithALittleYellowInItIsNoGoal) {
   // Carpet (28 below neutral) and a small patch of a marker's yellow: the
   // part below neutral averages 32 off, a colour above neutral but not

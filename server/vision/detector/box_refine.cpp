@@ -22,6 +22,11 @@ constexpr double kMinChroma = 30;  // off neutral (128), for refine_colour: see 
 // it comes to about 30 off, and grew over the whole carpet. Yellow goals
 // are 47-66 off.
 constexpr double kMinChromaBelow = 40;
+// Orange lies below neutral in Cb as yellow does, but far higher in Cr:
+// regions of the yellow goals average Cr 142-143 at every illumination
+// (99 % of their pixels at most 149), the field's orange obstacles 154-157
+// and the ball 170 or more.
+constexpr double kMaxYellowCr = 150;
 
 // Connected component i's box, from cv::connectedComponentsWithStats.
 cv::Rect component_box(const cv::Mat& stats, int i) {
@@ -102,7 +107,7 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
   return r;
 }
 
-std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window, const cv::Mat& grey) {
+std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window, const cv::Mat& grey, const cv::Mat& red) {
   const cv::Rect roi = window & cv::Rect({0, 0}, chroma.size());
   if (roi.width < 4 || roi.height < 4) return std::nullopt;
   const Shrunk part = shrunk_part(chroma, roi);
@@ -149,6 +154,22 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
     if (grey_quarter.empty()) area_resize(grey, grey_quarter, quarter.pixels.size());
     return on_dark_body(labels, i, component_box(stats, i), grey_quarter);
   };
+  cv::Mat red_quarter, region;  // made on first use
+  const auto orange = [&](int i) {
+    if (red.empty() || high_is_colour) return false;
+    if (red_quarter.empty()) area_resize(red, red_quarter, quarter.pixels.size());
+    const cv::Rect b = component_box(stats, i);
+    cv::compare(labels(b), i, region, cv::CMP_EQ);
+    return cv::mean(red_quarter(b), region)[0] > kMaxYellowCr;
+  };
+  // Orange regions the box touches are not of the goal: the box is made
+  // again from the others alone (the window's own part of it included
+  // orange).
+  for (int i = 1; i < m; ++i) {
+    if (!touches[static_cast<std::size_t>(i)] || !orange(i)) continue;
+    touches[static_cast<std::size_t>(i)] = false;
+    box = cv::Rect();
+  }
   int touched_area = 0;
   bool all_on_body = true;
   for (int i = 1; i < m; ++i) {
@@ -157,8 +178,9 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
     touched_area = std::max(touched_area, stats.at<int>(i, cv::CC_STAT_AREA));
     all_on_body = all_on_body && on_body(i);
   }
-  // Only robots' markers (of the goals' colours, on their dark bodies): no goal.
-  if (touched_area > 0 && all_on_body) return std::nullopt;
+  // Only orange, or only robots' markers (of the goals' colours, on their
+  // dark bodies): no goal.
+  if (box.empty() || (touched_area > 0 && all_on_body)) return std::nullopt;
   // A robot or an obstacle in front splits a goal into parts side by side:
   // the regions of its colour at least a quarter the size of the part found
   // whose rows overlap its rows by a third of the lower of the two are the
@@ -170,7 +192,7 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
     const cv::Rect region = quarter.to_image(component_box(stats, i));
     const int top = std::max(region.y, rows.y), bottom = std::min(region.br().y, rows.br().y);
     if ((bottom - top) * 3 < std::min(region.height, rows.height)) continue;
-    if (on_body(i)) continue;
+    if (on_body(i) || orange(i)) continue;
     grow(i);
   }
   return box;

@@ -39,7 +39,11 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
 // the carpet against a white line or a robot). `grey`, the frame's
 // grey plane, if given: regions of the colour on a robot's dark body (its
 // team marker: on_dark_body, edge_regions.hpp) join no goal's box, and a
-// window whose colour is all on dark bodies gives none (nullopt).
-std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window, const cv::Mat& grey = {});
+// window whose colour is all on dark bodies gives none (nullopt). `red`,
+// the frame's Cr plane, if given: regions below neutral whose Cr is that
+// of orange, not yellow (the ball, the field's orange obstacles), join no
+// goal's box either, and a window whose colour is all orange gives none.
+std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window, const cv::Mat& grey = {},
+                                      const cv::Mat& red = {});
 
 }  // namespace percept::vision

@@ -327,7 +327,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       if (m.info.refine == Refine::kBlob || m.info.refine == Refine::kDarkBlob) {
         if (const auto r = refine_blob(channel, kept[i], d.box, m.info.refine == Refine::kDarkBlob)) d.box = *r;
       } else if (m.info.refine == Refine::kColour) {
-        const auto r = refine_colour(channel, kept[i], channels.get(Channel::kGrey));
+        const auto r = refine_colour(channel, kept[i], channels.get(Channel::kGrey), channels.get(Channel::kCr));
         if (!r) continue;  // not of a colour: a false alarm
         d.box = *r;
       }
