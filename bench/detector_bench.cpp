@@ -96,11 +96,7 @@ int main(int argc, char** argv) {
     shots.push_back(r.render(w, {}, 1));
     poses.push_back(r.head().camera_in_robot(w.self.pan_deg, w.self.tilt_deg));
   }
-  vision::DetectOptions prior;
-  prior.scan.scale_factor = 1.15;
-  prior.prior_tolerance = 0;  // each model's own
-  prior.scan.min_size = {10, 10};
-  prior.scan.min_neighbors = 1;
+  const vision::DetectOptions prior;  // perceptd's
   vision::DetectOptions whole = prior;
   whole.ground_prior = false;
   Side ours{"percept, ground prior"}, full{"percept, whole image"}, cv{"cv::detectMultiScale"};

@@ -6,7 +6,7 @@
 //
 // Illumination and head pose come from the dataset's manifest.jsonl
 // (percept-sim writes it): with the head pose the detector searches only
-// where objects can stand (detect.ground_prior). Images without it are
+// where objects can stand (vision.ground_prior, as in perceptd). Images without it are
 // grouped as "unknown" lux and searched whole.
 #include <algorithm>
 #include <cstdio>
@@ -27,6 +27,8 @@
 #include "eval_tool/colour_eval.hpp"
 #include "eval_tool/detection_eval.hpp"
 #include "vision/dataset/sim_manifest.hpp"
+#include "vision/detector/detect_settings.hpp"
+#include "vision/detector/detector.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -105,22 +107,10 @@ void print_details(const std::map<Row, eval::Tally>& tally) {
 
 int main(int argc, char** argv) {
   settings::Registry registry;
-  std::uint32_t min_size_px = 10;
-  double scale_factor = 1.15;
-  std::uint32_t min_neighbors = 1;
-  vision::DetectOptions detect;
+  vision::DetectSettings detect_settings;  // as perceptd's
   camera::Intrinsics intrinsics;
   camera::HeadGeometry head;
-  registry.add("scan.min_size_px", &min_size_px, "smallest window searched (below the cascade's window: upsampled)");
-  registry.add("scan.scale_factor", &scale_factor, "pyramid step");
-  registry.add("scan.min_neighbors", &min_neighbors, "accepted windows a detection needs");
-  registry.add("detect.ground_prior", &detect.ground_prior, "search each window size only where the floor allows it");
-  registry.add("detect.edge_regions", &detect.edge_regions,
-               "models refined by colour (goals) also give their SVM stage the large regions of their colour at the "
-               "image's edge (goals seen close)");
-  registry.add("detect.prior_tolerance", &detect.prior_tolerance,
-               "box heights allowed off the ground prior (fraction); 0: each model's own, its training objects' size spread "
-               "plus half a scale step");
+  detect_settings.register_all(registry, "vision.");
   intrinsics.register_all(registry, "camera.");
   head.register_all(registry, "head.");
   cli::StandardOptions standard;
@@ -166,9 +156,7 @@ int main(int argc, char** argv) {
     detector.set_camera(camera::CameraModel(intrinsics));
     const auto images = vision::read_voc(dataset);
     const auto facts = vision::read_sim_manifest(dataset);
-    detect.scan.min_size = {static_cast<int>(min_size_px), static_cast<int>(min_size_px)};
-    detect.scan.scale_factor = scale_factor;
-    detect.scan.min_neighbors = static_cast<int>(min_neighbors);
+    const vision::DetectOptions detect = detect_settings.options();
     std::map<Row, eval::Tally> tally;
     std::vector<std::pair<std::string, bool>> variants{{"cascade+svm", true}};
     if (compare) variants.emplace_back("cascade", false);

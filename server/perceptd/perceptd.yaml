@@ -161,7 +161,7 @@ vision:
   team: yellow
   # smallest window searched, pixels (below the cascade's: upsampled) [non-negative integer, default 10]
   min_size_px: 10
-  # step between window sizes [number, default 1.15]
+  # step between window sizes (over 1) [number, default 1.15]
   scale_factor: 1.15
   # accepted windows a detection needs [non-negative integer, default 1]
   min_neighbors: 1

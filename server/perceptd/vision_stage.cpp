@@ -16,34 +16,13 @@ void VisionConfig::register_all(settings::Registry& r) {
   r.add("vision.models_dir", &models_dir, "model folder, one sub-folder per model (percept-train writes them)");
   r.add("vision.models", &models, "comma-separated models to load from it");
   r.add_choice("vision.team", &team, {"yellow", "blue"}, "our robots' marker colour: robots of it are teammates");
-  r.add("vision.min_size_px", &min_size_px, "smallest window searched, pixels (below the cascade's: upsampled)");
-  r.add("vision.scale_factor", &scale_factor, "step between window sizes");
-  r.add("vision.min_neighbors", &min_neighbors, "accepted windows a detection needs");
-  r.add("vision.ground_prior", &ground_prior, "search each window size only where an object on the floor has that size");
-  r.add("vision.edge_regions", &edge_regions,
-        "models refined by colour (goals) also give their SVM stage the large regions of their colour at the image's "
-        "edge (goals seen close, which no window of the cascade's shape holds)");
-  r.add("vision.prior_tolerance", &prior_tolerance,
-        "box heights allowed off the ground prior (fraction); 0: each model's own, its training objects' size spread "
-        "plus half a scale step");
-  r.add("vision.min_confidence", &min_confidence,
-        "report only detections at least this sure (0..1; the SVM stage's own threshold is 0.5, so up to 0.5 nothing "
-        "changes): fewer false alarms, fewer objects found (percept-eval --confidences shows both)");
+  detect.register_all(r, "vision.");
 }
 
 VisionStage::VisionStage(const VisionConfig& c, const camera::Intrinsics& k, const camera::HeadGeometry& head)
     : config_(c), camera_(k), head_(head), detector_(vision::Detector::load(c.models_dir, settings::split_list(c.models))) {
   detector_.set_camera(camera_);
-  options_.scan.min_size = {static_cast<int>(c.min_size_px), static_cast<int>(c.min_size_px)};
-  options_.scan.scale_factor = c.scale_factor;
-  options_.scan.min_neighbors = static_cast<int>(c.min_neighbors);
-  options_.ground_prior = c.ground_prior;
-  options_.edge_regions = c.edge_regions;
-  options_.prior_tolerance = c.prior_tolerance;
-  if (!(c.min_confidence >= 0 && c.min_confidence <= 1)) {
-    throw std::invalid_argument("vision.min_confidence must be in 0..1, not " + std::to_string(c.min_confidence));
-  }
-  options_.min_confidence = c.min_confidence;
+  options_ = c.detect.options();
 }
 
 v1::Frame VisionStage::process(const capture::CameraFrame& f, std::optional<std::pair<double, double>> head) const {

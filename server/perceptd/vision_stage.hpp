@@ -16,6 +16,7 @@
 #include "capture/frame_source.hpp"
 #include "percept.pb.h"
 #include "settings/registry.hpp"
+#include "vision/detector/detect_settings.hpp"
 #include "vision/detector/detector.hpp"
 
 namespace percept::perceptd {
@@ -25,13 +26,7 @@ struct VisionConfig {
   std::string models_dir = "models";
   std::string models = "ball,robot,goal";
   std::string team = "yellow";  // our marker colour
-  std::uint32_t min_size_px = 10;
-  double scale_factor = 1.15;
-  std::uint32_t min_neighbors = 1;
-  bool ground_prior = true;
-  bool edge_regions = true;
-  double prior_tolerance = 0;  // 0: each model's own
-  double min_confidence = 0;
+  vision::DetectSettings detect;  // vision.min_size_px and the rest
 
   void register_all(settings::Registry& registry);
 };

@@ -26,7 +26,8 @@ add_executable(percept_unit_tests
   area_resize_test.cpp
   colour_planes_test.cpp
   edge_regions_test.cpp
-  detector_test.cpp)
+  detector_test.cpp
+  detect_settings_test.cpp)
 target_link_libraries(percept_unit_tests PRIVATE
   percept_sexp percept_frame_text percept_delimited percept_settings percept_testsupport
   percept_service percept_link percept_firmware_logic percept_ir_model percept_camera percept_render percept_haar percept_dataset percept_detector percept_colour percept_eval_scoring percept_opencv GTest::gtest_main GTest::gmock percept_warnings)

@@ -99,10 +99,7 @@ TEST(Detector, AMarkerInsideARobotsBoxIsNoGoal) {
   const Detector goals = Detector::load(PERCEPT_SOURCE_DIR "/models", {"goal"});
   const Detector both = Detector::load(PERCEPT_SOURCE_DIR "/models", {"goal", "robot"});
   const sim::Renderer r({}, {}, sim::FieldSpec{}, 991);  // as percept-sim dataset --set seed=991
-  DetectOptions o;  // perceptd's scan
-  o.scan.min_size = {10, 10};
-  o.scan.scale_factor = 1.15;
-  o.scan.min_neighbors = 1;
+  const DetectOptions o;  // perceptd's
   for (const auto& [image, lux] : {std::pair{418, 920.0}, std::pair{583, 660.0}}) {
     const std::uint64_t seed = 991ULL * 1'000'003ULL + static_cast<std::uint64_t>(image);
     const sim::World w = sim::random_world(seed, {}, sim::FieldSpec{});

@@ -84,8 +84,19 @@ struct ModelStats {
   double post_ms = 0;
 };
 
+// The detector's scan: windows from 10 px up, 15 % apart, each accepted
+// one a candidate (they are grouped, and the SVM stage looks at each
+// group). perceptd's and percept-eval's defaults (DetectSettings).
+inline ScanOptions detector_scan() {
+  ScanOptions s;
+  s.scale_factor = 1.15;
+  s.min_size = {10, 10};
+  s.min_neighbors = 1;
+  return s;
+}
+
 struct DetectOptions {
-  ScanOptions scan;           // its rows and outside are set per model
+  ScanOptions scan = detector_scan();  // its rows and outside are set per model
   bool ground_prior = true;   // needs the camera pose
   // Box heights allowed off the ground prior (a fraction); 0: each model's
   // own, its size spread plus half a scale step (sqrt(scale_factor) - 1).
