@@ -29,7 +29,7 @@ int run_dataset(const SimSettings& s, const CommandOptions& o) {
     cv::parallel_for_(cv::Range(0, static_cast<int>(n)), [&](const cv::Range& r) {
       for (int k = r.start; k < r.end; ++k) {
         const std::uint32_t i = start + static_cast<std::uint32_t>(k);
-        const std::uint64_t seed = static_cast<std::uint64_t>(s.seed) * 1'000'003ULL + i;
+        const std::uint64_t seed = dataset_image_seed(s.seed, i);
         RandomWorldOptions world_options;
         world_options.goal_view_probability = o.goal_views;
         const World w = random_world(seed, world_options, s.field);

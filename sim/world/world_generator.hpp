@@ -28,4 +28,11 @@ struct RandomWorldOptions {
 // 12..55 degrees); the ball and most robots land on the floor the camera sees.
 World random_world(std::uint64_t seed, const RandomWorldOptions& options = {}, const FieldSpec& field = {});
 
+// The seed of image `index` of `percept-sim dataset --set seed=N`: its
+// world (random_world) and its frame's noise (Renderer::render) both take
+// it, so any image of a dataset can be made again on its own.
+constexpr std::uint64_t dataset_image_seed(std::uint64_t dataset_seed, std::uint64_t index) {
+  return dataset_seed * 1'000'003ULL + index;
+}
+
 }  // namespace percept::sim

@@ -101,7 +101,7 @@ TEST(Detector, AMarkerInsideARobotsBoxIsNoGoal) {
   const sim::Renderer r({}, {}, sim::FieldSpec{}, 991);  // as percept-sim dataset --set seed=991
   const DetectOptions o;  // perceptd's
   for (const auto& [image, lux] : {std::pair{418, 920.0}, std::pair{583, 660.0}}) {
-    const std::uint64_t seed = 991ULL * 1'000'003ULL + static_cast<std::uint64_t>(image);
+    const std::uint64_t seed = sim::dataset_image_seed(991, static_cast<std::uint64_t>(image));
     const sim::World w = sim::random_world(seed, {}, sim::FieldSpec{});
     sim::RenderOptions ro;
     ro.lux = lux;

@@ -118,7 +118,7 @@ void merge_per_team(std::vector<Detection>& detections, std::size_t first);
 // One object, one class: of two detections of different models whose
 // boxes overlap by IoU > 0.5, the less sure goes (a ball cut by the
 // image's edge is a region of the yellow goal's Cb too). Detector::detect
-// does this last.
+// does this once every model has run.
 void keep_one_class_per_object(std::vector<Detection>& detections);
 
 // A goal whose box lies mostly (kInsideRobot of it) inside a robot's box
