@@ -154,13 +154,13 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
     if (grey_quarter.empty()) area_resize(grey, grey_quarter, quarter.pixels.size());
     return on_dark_body(labels, i, component_box(stats, i), grey_quarter);
   };
-  cv::Mat red_quarter, region;  // made on first use
+  cv::Mat red_quarter, of_region;  // made on first use
   const auto orange = [&](int i) {
     if (red.empty() || high_is_colour) return false;
     if (red_quarter.empty()) area_resize(red, red_quarter, quarter.pixels.size());
     const cv::Rect b = component_box(stats, i);
-    cv::compare(labels(b), i, region, cv::CMP_EQ);
-    return cv::mean(red_quarter(b), region)[0] > kMaxYellowCr;
+    cv::compare(labels(b), i, of_region, cv::CMP_EQ);
+    return cv::mean(red_quarter(b), of_region)[0] > kMaxYellowCr;
   };
   // Orange regions the box touches are not of the goal: the box is made
   // again from the others alone (the window's own part of it included
