@@ -14,13 +14,13 @@ model: cascade+svm
 dataset: build/datasets/train
 images: 1500
 positives: 3260
-training_seconds: 114.538
+training_seconds: 146.782
 stages_trained: 15
 features_used: 228
 svm_negatives: 2500
 svm_threshold: 0
-svm_held_out_hit_rate: 0.99
-svm_held_out_false_alarm: 0.004
+svm_held_out_hit_rate: 0.995
+svm_held_out_false_alarm: 0.01
 settings:
   train:
     voc_names: teammate,opponent

@@ -29,6 +29,7 @@
 #include "train_tool/training_set.hpp"
 #include "version/version.hpp"
 #include "vision/dataset/voc.hpp"
+#include "vision/detector/channel.hpp"
 #include "vision/detector/edge_regions.hpp"
 #include "vision/detector/team_classifier.hpp"
 #include "vision/haar/cascade_trainer.hpp"
@@ -146,12 +147,18 @@ CascadeWindows cascade_windows(const vision::Cascade& c, const train::TrainingSe
     const cv::Mat colour = cv::imread(ts.image_paths[i], cv::IMREAD_COLOR);
     const cv::Rect image({0, 0}, colour.size());
     std::vector<cv::Rect> candidates = vision::group_windows(vision::scan(c, ts.backgrounds[i].grey, raw), 1);
-    // Models refined by colour also get the detector's candidates from
-    // regions at the image's edge (edge_regions.hpp): the SVM stage learns
-    // from those too, the goals among them and what is not a goal.
+    // Models refined by colour (goals) or as a dark blob (robots) also get
+    // the detector's candidates from regions at the image's edge
+    // (edge_regions.hpp): the SVM stage learns from those too, the objects
+    // among them and what is none.
     if (s.refine == "colour") {
       const auto more = vision::edge_region_windows(ts.backgrounds[i].grey, vision::channel_of(colour, vision::Channel::kGrey),
                                                     c.window, s.margin);
+      candidates.insert(candidates.end(), more.begin(), more.end());
+    } else if (s.refine == "dark_blob") {
+      vision::FrameChannels planes(colour);
+      const auto more = vision::dark_edge_region_windows(planes.get(vision::Channel::kGrey), planes.get(vision::Channel::kCr),
+                                                         planes.get(vision::Channel::kCb), c.window, s.margin);
       candidates.insert(candidates.end(), more.begin(), more.end());
     }
     for (const cv::Rect& w : candidates) {

@@ -118,6 +118,38 @@ TEST(Detector, AMarkerInsideARobotsBoxIsNoGoal) {
   }
 }
 
+// A robot cut by the image's top right corner (first held-out set, seed
+// 777, image 848: 59x82 px in view, its marker out of it): the ground
+// prior, which expects a whole robot, gives the cascade no window on it;
+// its dark body at the edge does (dark_edge_regions), and the SVM stage
+// takes it.
+TEST(Detector, ARobotCutByTheImagesCornerIsFoundByItsDarkRegionAtTheEdge) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const sim::Renderer r({}, {}, sim::FieldSpec{}, 777);
+  const std::uint64_t seed = sim::dataset_image_seed(777, 848);
+  const sim::World w = sim::random_world(seed, {}, sim::FieldSpec{});
+  sim::RenderOptions ro;
+  ro.lux = 780;
+  const auto frame = r.render(w, ro, seed);
+  const auto cut = std::find_if(frame.objects.begin(), frame.objects.end(), [](const auto& o) {
+    return (o.kind == sim::Kind::kOpponent || o.kind == sim::Kind::kTeammate) && o.box.y == 0 && o.box.br().x == 640;
+  });
+  ASSERT_NE(cut, frame.objects.end());
+  ASSERT_GE(cut->visible_fraction, 0.5);
+  const Eigen::Isometry3d pose = r.head().camera_in_robot(w.self.pan_deg, w.self.tilt_deg);
+  const auto found_on = [&](const std::vector<Detection>& dets) {
+    return std::any_of(dets.begin(), dets.end(), [&](const Detection& d) { return eval::iou(d.box, cut->box) >= 0.5; });
+  };
+  DetectOptions o;
+  o.edge_regions = false;
+  EXPECT_FALSE(found_on(detector.detect(frame.image, o, &pose))) << "the cascade alone";
+  o.edge_regions = true;
+  std::vector<ModelStats> stats;
+  EXPECT_TRUE(found_on(detector.detect(frame.image, o, &pose, &stats)));
+  ASSERT_EQ(stats.size(), 1u);
+  EXPECT_GE(stats[0].edge_candidates, 1);
+}
+
 // The field's grey obstacle, of a robot's size and shape, where a robot
 // stands: the robot model finds the robot and not the obstacle (its SVM
 // stage sees how light the window is: svm_grey_bins).

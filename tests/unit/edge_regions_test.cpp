@@ -65,5 +65,34 @@ TEST(EdgeRegions, GivesTheWindowTheCascadeWouldHaveHadOnTheRegion) {
   EXPECT_TRUE(edge_region_windows(neutral_plane(), bright_grey(), window, 0.15).empty());
 }
 
+// Dark grey regions at the edge: a robot's body cut by the top edge, one
+// cut by the side; not a sliver under half of a robot, not a dark region
+// of colour (a blue goal in dim light), not one clear of the edge.
+TEST(DarkEdgeRegions, FindsRobotsBodiesCutByTheEdgeShowingHalfOfOneOrMore) {
+  cv::Mat grey = bright_grey(), cr = neutral_plane(), cb = neutral_plane();
+  const cv::Rect top_cut(300, 0, 120, 80), side_cut(0, 200, 70, 100);
+  grey(top_cut).setTo(40);
+  grey(side_cut).setTo(40);
+  grey(cv::Rect(616, 100, 24, 80)).setTo(40);  // at the right edge, a quarter as wide as tall: a sliver
+  grey(cv::Rect(100, 0, 160, 40)).setTo(40);   // at the top, a quarter as tall as wide
+  grey(cv::Rect(200, 300, 100, 100)).setTo(40);  // clear of the edge: the cascade's
+  const cv::Rect blue(520, 0, 100, 90);
+  grey(blue).setTo(50);
+  cb(blue).setTo(170);
+  const auto found = dark_edge_regions(grey, cr, cb);
+  ASSERT_EQ(found.size(), 2u);
+  const bool top_first = found[0].y == 0;
+  expect_near(found[top_first ? 0 : 1], top_cut, 4);
+  expect_near(found[top_first ? 1 : 0], side_cut, 4);
+  const auto windows = dark_edge_region_windows(grey, cr, cb, {20, 20}, 0.15);
+  ASSERT_EQ(windows.size(), 2u);
+  for (const cv::Rect& w : windows) {
+    EXPECT_EQ(w.width, w.height) << "the robot cascade's square window";
+    EXPECT_TRUE((w & top_cut) == top_cut || (w & side_cut) == side_cut) << w;
+  }
+  grey.setTo(110);
+  EXPECT_TRUE(dark_edge_regions(grey, cr, cb).empty());
+}
+
 }  // namespace
 }  // namespace percept::vision

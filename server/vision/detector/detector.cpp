@@ -107,13 +107,13 @@ std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, c
   return kept;
 }
 
-// Goals cut by the image's edge (edge_regions.hpp): each region's window
-// not already under a cascade candidate joins the candidates, seen by one
-// window.
-void add_edge_regions(const ClassModel& m, const cv::Mat& channel, const cv::Mat& grey, std::vector<cv::Rect>& groups,
+// Goals and robots cut by the image's edge (edge_regions.hpp): each
+// region's window not already under a cascade candidate joins the
+// candidates, seen by one window.
+void add_edge_regions(const ClassModel& m, const std::vector<cv::Rect>& windows, std::vector<cv::Rect>& groups,
                       std::vector<int>& counts, ModelStats& stats) {
   const std::size_t from_cascade = groups.size();
-  for (const cv::Rect& window : edge_region_windows(channel, grey, m.cascade.window, m.info.margin)) {
+  for (const cv::Rect& window : windows) {
     const cv::Rect box = object_box(window, m.info.margin);
     bool covered = false;
     for (std::size_t g = 0; g < from_cascade; ++g) {
@@ -187,6 +187,12 @@ void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vecto
   }
 }
 
+// Two boxes of one object: IoU over 0.5.
+bool one_object(const cv::Rect& a, const cv::Rect& b) {
+  const double inter = (a & b).area();
+  return inter > 0.5 * (a.area() + b.area() - inter);
+}
+
 // The detections not marked, in their order.
 void erase_marked(std::vector<Detection>& dets, const std::vector<bool>& drop) {
   std::size_t n = 0;
@@ -203,9 +209,7 @@ void keep_one_class_per_object(std::vector<Detection>& dets) {
   for (std::size_t i = 0; i < dets.size(); ++i) {
     for (std::size_t k = i + 1; k < dets.size(); ++k) {
       if (dets[i].cls == dets[k].cls) continue;
-      const double inter = (dets[i].box & dets[k].box).area();
-      if (inter <= 0.5 * (dets[i].box.area() + dets[k].box.area() - inter)) continue;
-      drop[dets[i].confidence < dets[k].confidence ? i : k] = true;
+      if (one_object(dets[i].box, dets[k].box)) drop[dets[i].confidence < dets[k].confidence ? i : k] = true;
     }
   }
   erase_marked(dets, drop);
@@ -298,7 +302,14 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     std::vector<int> counts;
     std::vector<cv::Rect> groups = group_windows(windows, std::max(1, o.scan.min_neighbors), &counts);
     if (o.edge_regions && o.svm_stage && m.info.refine == Refine::kColour) {
-      add_edge_regions(m, channel, channels.get(Channel::kGrey), groups, counts, ms);
+      add_edge_regions(m, edge_region_windows(channel, channels.get(Channel::kGrey), m.cascade.window, m.info.margin), groups,
+                       counts, ms);
+    }
+    if (o.edge_regions && o.svm_stage && m.info.refine == Refine::kDarkBlob) {
+      add_edge_regions(m,
+                       dark_edge_region_windows(channels.get(Channel::kGrey), channels.get(Channel::kCr),
+                                                channels.get(Channel::kCb), m.cascade.window, m.info.margin),
+                       groups, counts, ms);
     }
     std::vector<cv::Rect> kept;
     std::vector<double> scores;
@@ -334,6 +345,10 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       d.centroid = {d.box.x + d.box.width / 2.0, d.box.y + d.box.height / 2.0};
       d.confidence = o.svm_stage ? SvmStage::confidence(scores[i]) : 0.5;
       if (d.confidence < o.min_confidence) continue;
+      // Two windows apart enough to pass the suppression may refine to one
+      // box (a robot cut by the image's edge: both find its dark body).
+      const auto same = [&d](const Detection& e) { return one_object(e.box, d.box); };
+      if (std::any_of(out.begin() + static_cast<long>(first), out.end(), same)) continue;
       out.push_back(d);
       team_windows.push_back(team_window(m, kept[i], d.box, bgr.size()));
     }

@@ -1,6 +1,7 @@
 #include "vision/detector/edge_regions.hpp"
 
 #include <cstdint>
+#include <cstdlib>
 
 #include <opencv2/imgproc.hpp>
 
@@ -14,6 +15,46 @@ constexpr int kFactor = 4;        // image px per plane px read
 constexpr int kMinChroma = 30;    // off neutral, as box refinement's refine_colour
 constexpr double kMinFill = 0.3;  // of its box: a region, not a thin line along the edge
 constexpr double kMinAround = 75;  // mean grey just around it: not on a robot's dark body
+constexpr int kMaxDarkGrey = 70;    // a robot's body (grey 30-50 over 570-970 lux) is darker
+constexpr int kMaxDarkChroma = 24;  // and grey: |Cr - 128| + |Cb - 128| (team_classifier.cpp's bound too)
+constexpr int kMinDarkHeightPx = 24;
+constexpr double kMinShown = 0.5;   // of a robot's width (cut at a side) or height (at the top)
+
+// Every region of `mask` (255: in a region) that touches its left, top or
+// right edge, each flood-filled from its first edge pixel with a label of
+// its own (1..254; 255 is not yet seen): a fraction of labelling every
+// region of the plane, which cv::connectedComponentsWithStats took 90 us
+// for. `keep(label, box, area)` says which go out (in image pixels).
+template <typename Keep>
+std::vector<cv::Rect> regions_at_edge(cv::Mat& mask, Keep keep) {
+  std::vector<cv::Rect> out;
+  int label = 0;
+  const auto region_at = [&](int x, int y) {
+    if (label == 254 || mask.at<std::uint8_t>(y, x) != 255) return;
+    cv::Rect b;
+    const int area = cv::floodFill(mask, {x, y}, ++label, &b, 0, 0, 8);
+    if (keep(label, b, area)) out.emplace_back(b.x * kFactor, b.y * kFactor, b.width * kFactor, b.height * kFactor);
+  };
+  for (int x = 0; x < mask.cols; ++x) region_at(x, 0);
+  for (int y = 1; y < mask.rows; ++y) {
+    region_at(0, y);
+    region_at(mask.cols - 1, y);
+  }
+  return out;
+}
+
+// The windows a cascade of window `window` and crop margin `margin` would
+// have had on `regions`: each one's object_crop, which may pass the edge.
+std::vector<cv::Rect> windows_on(const std::vector<cv::Rect>& regions, cv::Size image, cv::Size window, double margin) {
+  const double aspect = static_cast<double>(window.width) / window.height;
+  std::vector<cv::Rect> out;
+  for (const cv::Rect& box : regions) {
+    if (const auto w = object_crop(box, {box.x + box.width / 2, box.y + box.height / 2}, margin, image, 1.0, aspect)) {
+      out.push_back(*w);
+    }
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -31,26 +72,14 @@ std::vector<cv::Rect> edge_regions(const cv::Mat& chroma, const cv::Mat& grey, i
     } else {
       cv::threshold(plane, mask, 128 - kMinChroma, 255, cv::THRESH_BINARY_INV);
     }
-    // Only the regions that touch the edge, each flood-filled from its
-    // first edge pixel with a label of its own (1..254; 255 is not yet
-    // seen): a fraction of labelling every region of the plane, which
-    // cv::connectedComponentsWithStats took 90 us for.
-    int label = 0;
-    const auto region_at = [&](int x, int y) {
-      if (label == 254 || mask.at<std::uint8_t>(y, x) != 255) return;
-      cv::Rect b;
-      const int area = cv::floodFill(mask, {x, y}, ++label, &b, 0, 0, 8);
-      if (b.height * kFactor < min_height_px || area < kMinFill * b.area()) return;
+    const auto keep = [&](int label, const cv::Rect& b, int area) {
+      if (b.height * kFactor < min_height_px || area < kMinFill * b.area()) return false;
       if (!have_grey) area_resize(grey, grey_small, small);
       have_grey = true;
-      if (on_dark_body(mask, label, b, grey_small)) return;
-      out.emplace_back(b.x * kFactor, b.y * kFactor, b.width * kFactor, b.height * kFactor);
+      return !on_dark_body(mask, label, b, grey_small);
     };
-    for (int x = 0; x < small.width; ++x) region_at(x, 0);
-    for (int y = 1; y < small.height; ++y) {
-      region_at(0, y);
-      region_at(small.width - 1, y);
-    }
+    const auto found = regions_at_edge(mask, keep);
+    out.insert(out.end(), found.begin(), found.end());
   }
   return out;
 }
@@ -67,14 +96,38 @@ bool on_dark_body(const cv::Mat& labels, int label, const cv::Rect& box, const c
 }
 
 std::vector<cv::Rect> edge_region_windows(const cv::Mat& chroma, const cv::Mat& grey, cv::Size window, double margin) {
-  const double aspect = static_cast<double>(window.width) / window.height;
-  std::vector<cv::Rect> out;
-  for (const cv::Rect& box : edge_regions(chroma, grey, 2 * window.height)) {
-    if (const auto w = object_crop(box, {box.x + box.width / 2, box.y + box.height / 2}, margin, chroma.size(), 1.0, aspect)) {
-      out.push_back(*w);
+  return windows_on(edge_regions(chroma, grey, 2 * window.height), chroma.size(), window, margin);
+}
+
+std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb) {
+  CV_Assert(grey.type() == CV_8UC1 && cr.type() == CV_8UC1 && cb.type() == CV_8UC1 && cr.size() == grey.size() &&
+            cb.size() == grey.size());
+  const cv::Size small(grey.cols / kFactor, grey.rows / kFactor);
+  if (small.width < 2 || small.height < 2) return {};
+  thread_local cv::Mat g, r, b, mask;
+  area_resize(grey, g, small);
+  area_resize(cr, r, small);
+  area_resize(cb, b, small);
+  mask.create(small, CV_8UC1);
+  for (int y = 0; y < small.height; ++y) {
+    const std::uint8_t *pg = g.ptr<std::uint8_t>(y), *pr = r.ptr<std::uint8_t>(y), *pb = b.ptr<std::uint8_t>(y);
+    std::uint8_t* pm = mask.ptr<std::uint8_t>(y);
+    for (int x = 0; x < small.width; ++x) {
+      const bool grey_px = std::abs(pr[x] - 128) + std::abs(pb[x] - 128) <= kMaxDarkChroma;
+      pm[x] = pg[x] < kMaxDarkGrey && grey_px ? 255 : 0;
     }
   }
-  return out;
+  return regions_at_edge(mask, [&](int, const cv::Rect& box, int area) {
+    if (box.height * kFactor < kMinDarkHeightPx || area < kMinFill * box.area()) return false;
+    const bool side = box.x == 0 || box.br().x == small.width;
+    if (side && box.width < kMinShown * box.height) return false;
+    return !(box.y == 0 && box.height < kMinShown * box.width);
+  });
+}
+
+std::vector<cv::Rect> dark_edge_region_windows(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, cv::Size window,
+                                               double margin) {
+  return windows_on(dark_edge_regions(grey, cr, cb), grey.size(), window, margin);
 }
 
 }  // namespace percept::vision

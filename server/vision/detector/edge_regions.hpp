@@ -28,6 +28,19 @@ std::vector<cv::Rect> edge_regions(const cv::Mat& chroma, const cv::Mat& grey, i
 // (whose SVM stage learns from them) both take them from here.
 std::vector<cv::Rect> edge_region_windows(const cv::Mat& chroma, const cv::Mat& grey, cv::Size window, double margin);
 
+// Robots cut by the image's edge likewise (the ground prior expects a
+// whole robot, and a window centred on the part in view holds the edge's
+// repeated pixels): the dark grey regions (a robot's body: grey under 70,
+// |Cr - 128| + |Cb - 128| at most 24) at least 24 px tall that touch the
+// left, top or right edge and show at least half a robot: one at a side
+// at least half as wide as tall, one at the top at least half as tall as
+// wide (less, and under half of it is in view: the datasets' difficult
+// objects, which nobody must find, and where a sliver's box rarely
+// matches). Read at a quarter of the size, as edge_regions.
+std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb);
+std::vector<cv::Rect> dark_edge_region_windows(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, cv::Size window,
+                                               double margin);
+
 // Whether region `label` of `labels` (8-bit or 32-bit labels; `box`, its
 // box there) lies on a robot's dark body: the grey just around it, a ring
 // two pixels wide inside the image, averages under 75 (`grey`: the grey
