@@ -23,7 +23,8 @@ void DetectSettings::register_all(settings::Registry& r, const std::string& p) {
   r.add(p + "ground_prior", &ground_prior, "search each window size only where an object on the floor has that size");
   r.add(p + "edge_regions", &edge_regions,
         "models refined by colour (goals) also give their SVM stage the large regions of their colour at the image's "
-        "edge (goals seen close, which no window of the cascade's shape holds)");
+        "edge (goals seen close, which no window of the cascade's shape holds), models refined as a dark blob (robots) "
+        "the dark grey regions there (robots cut by the edge, which the ground prior gives no window)");
   r.add(p + "prior_tolerance", &prior_tolerance,
         "box heights allowed off the ground prior (fraction); 0: each model's own, its training objects' size spread "
         "plus half a scale step");
