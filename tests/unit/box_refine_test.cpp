@@ -236,20 +236,23 @@ TEST(MergePerTeam, OneDetectionPerTeamTheUnionOfItsParts) {
   EXPECT_EQ(d[2].team, "blue");
 }
 
+// A detection of class `cls` with box `box`.
+Detection det(const std::string& cls, const cv::Rect& box, double confidence = 0) {
+  Detection d;
+  d.cls = cls;
+  d.box = box;
+  d.confidence = confidence;
+  return d;
+}
+
 TEST(KeepOneClassPerObject, OfTwoModelsOnOneObjectTheSurerStays) {
-  std::vector<Detection> d(5);
-  d[0].cls = "ball";
-  d[0].box = {600, 100, 40, 40};
-  d[0].confidence = 0.9;
-  d[1].cls = "goal";  // on the same ball, less sure: goes
-  d[1].box = {602, 98, 38, 44};
-  d[1].confidence = 0.7;
-  d[2].cls = "goal";  // a goal behind a ball, overlapping it little: stays
-  d[2].box = {300, 50, 200, 60};
-  d[3].cls = "ball";
-  d[3].box = {320, 60, 30, 30};
-  d[4].cls = "ball";  // two of one model: not this rule's to decide
-  d[4].box = {322, 60, 30, 30};
+  std::vector<Detection> d{
+      det("ball", {600, 100, 40, 40}, 0.9),
+      det("goal", {602, 98, 38, 44}, 0.7),  // on the same ball, less sure: goes
+      det("goal", {300, 50, 200, 60}),      // a goal behind a ball, overlapping it little: stays
+      det("ball", {320, 60, 30, 30}),
+      det("ball", {322, 60, 30, 30}),       // two of one model: not this rule's to decide
+  };
   keep_one_class_per_object(d);
   ASSERT_EQ(d.size(), 4u);
   EXPECT_EQ(d[0].cls, "ball");
@@ -265,17 +268,13 @@ TEST(KeepOneClassPerObject, OfTwoModelsOnOneObjectTheSurerStays) {
 }
 
 TEST(DropGoalsOnRobots, AGoalMostlyInsideARobotsBoxGoes) {
-  std::vector<Detection> d(5);
-  d[0].cls = "robot";
-  d[0].box = {100, 50, 200, 200};
-  d[1].cls = "goal";  // the marker on its top: inside
-  d[1].box = {150, 60, 100, 30};
-  d[2].cls = "goal";  // a goal seen behind it, reaching past it: half out
-  d[2].box = {250, 30, 200, 60};
-  d[3].cls = "goal";  // a goal clear of every robot
-  d[3].box = {400, 200, 150, 50};
-  d[4].cls = "ball";  // a ball in front of the robot is not this rule's
-  d[4].box = {150, 200, 30, 30};
+  std::vector<Detection> d{
+      det("robot", {100, 50, 200, 200}),
+      det("goal", {150, 60, 100, 30}),    // the marker on its top: inside
+      det("goal", {250, 30, 200, 60}),    // a goal seen behind it, reaching past it: half out
+      det("goal", {400, 200, 150, 50}),   // a goal clear of every robot
+      det("ball", {150, 200, 30, 30}),    // a ball in front of the robot is not this rule's
+  };
   drop_goals_on_robots(d);
   ASSERT_EQ(d.size(), 4u);
   EXPECT_EQ(d[0].cls, "robot");
@@ -283,11 +282,8 @@ TEST(DropGoalsOnRobots, AGoalMostlyInsideARobotsBoxGoes) {
   EXPECT_EQ(d[2].box, cv::Rect(400, 200, 150, 50));
   EXPECT_EQ(d[3].cls, "ball");
   // Just under kInsideRobot inside: stays.
-  std::vector<Detection> e(2);
-  e[0].cls = "robot";
-  e[0].box = {0, 0, 100, 100};
-  e[1].cls = "goal";
-  e[1].box = {100 - static_cast<int>(kInsideRobot * 100) + 1, 10, 100, 20};
+  std::vector<Detection> e{det("robot", {0, 0, 100, 100}),
+                           det("goal", {100 - static_cast<int>(kInsideRobot * 100) + 1, 10, 100, 20})};
   drop_goals_on_robots(e);
   EXPECT_EQ(e.size(), 2u);
   e[1].box.x -= 1;
