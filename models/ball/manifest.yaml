@@ -14,13 +14,13 @@ model: cascade+svm
 dataset: build/datasets/train
 images: 1500
 positives: 2730
-training_seconds: 115.972
+training_seconds: 82.3654
 stages_trained: 11
 features_used: 61
 svm_negatives: 2500
-svm_threshold: 0
+svm_threshold: -0.320545
 svm_held_out_hit_rate: 0.995
-svm_held_out_false_alarm: 0.004
+svm_held_out_false_alarm: 0.006
 settings:
   train:
     voc_names: ""
@@ -41,6 +41,7 @@ settings:
     svm_positives: 2000
     svm_min_hit_rate: 0.995
     svm_window_px: 24
+    svm_grey_bins: 0
     min_box_px: 8
     margin: 0.15
     outside: 0.5

@@ -147,13 +147,17 @@ CascadeWindows cascade_windows(const vision::Cascade& c, const train::TrainingSe
     const cv::Mat colour = cv::imread(ts.image_paths[i], cv::IMREAD_COLOR);
     const cv::Rect image({0, 0}, colour.size());
     std::vector<cv::Rect> candidates = vision::group_windows(vision::scan(c, ts.backgrounds[i].grey, raw), 1);
-    // Models refined by colour (goals) or as a dark blob (robots) also get
-    // the detector's candidates from regions at the image's edge
+    // Models refined by colour (goals), as a blob (the ball) or as a dark
+    // blob (robots) also get the detector's candidates from regions at the
+    // image's edge
     // (edge_regions.hpp): the SVM stage learns from those too, the objects
     // among them and what is none.
     if (s.refine == "colour") {
       const auto more = vision::edge_region_windows(ts.backgrounds[i].grey, vision::channel_of(colour, vision::Channel::kGrey),
                                                     c.window, s.margin);
+      candidates.insert(candidates.end(), more.begin(), more.end());
+    } else if (s.refine == "blob") {
+      const auto more = vision::bright_edge_region_windows(ts.backgrounds[i].grey, c.window, s.margin);
       candidates.insert(candidates.end(), more.begin(), more.end());
     } else if (s.refine == "dark_blob") {
       vision::FrameChannels planes(colour);

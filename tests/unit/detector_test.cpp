@@ -150,6 +150,35 @@ TEST(Detector, ARobotCutByTheImagesCornerIsFoundByItsDarkRegionAtTheEdge) {
   EXPECT_GE(stats[0].edge_candidates, 1);
 }
 
+// A ball cut by the image's right edge (first held-out set, seed 777,
+// image 112: 18x27 px in view, 920 lux): found from its region of Cr at
+// the edge (bright_edge_regions), not without it.
+TEST(Detector, ABallCutByTheImagesEdgeIsFoundByItsRegionAtTheEdge) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"ball"});
+  const sim::Renderer r({}, {}, sim::FieldSpec{}, 777);
+  const std::uint64_t seed = sim::dataset_image_seed(777, 112);
+  const sim::World w = sim::random_world(seed, {}, sim::FieldSpec{});
+  sim::RenderOptions ro;
+  ro.lux = 920;
+  const auto frame = r.render(w, ro, seed);
+  const auto ball = std::find_if(frame.objects.begin(), frame.objects.end(), [](const auto& o) { return o.kind == sim::Kind::kBall; });
+  ASSERT_NE(ball, frame.objects.end());
+  ASSERT_EQ(ball->box.br().x, 640) << "cut by the right edge";
+  ASSERT_GE(ball->visible_fraction, 0.5);
+  const Eigen::Isometry3d pose = r.head().camera_in_robot(w.self.pan_deg, w.self.tilt_deg);
+  const auto found_on = [&](const std::vector<Detection>& dets) {
+    return std::any_of(dets.begin(), dets.end(), [&](const Detection& d) { return eval::iou(d.box, ball->box) >= 0.5; });
+  };
+  DetectOptions o;
+  o.edge_regions = false;
+  EXPECT_FALSE(found_on(detector.detect(frame.image, o, &pose))) << "the cascade alone";
+  o.edge_regions = true;
+  std::vector<ModelStats> stats;
+  EXPECT_TRUE(found_on(detector.detect(frame.image, o, &pose, &stats)));
+  ASSERT_EQ(stats.size(), 1u);
+  EXPECT_GE(stats[0].edge_candidates, 1);
+}
+
 // The field's grey obstacle, of a robot's size and shape, where a robot
 // stands: the robot model finds the robot and not the obstacle (its SVM
 // stage sees how light the window is: svm_grey_bins).

@@ -94,5 +94,25 @@ TEST(DarkEdgeRegions, FindsRobotsBodiesCutByTheEdgeShowingHalfOfOneOrMore) {
   EXPECT_TRUE(dark_edge_regions(grey, cr, cb).empty());
 }
 
+// The ball's Cr at the edge: a ball cut by the side edge, showing more
+// than half of itself; not a sliver, not a region below neutral, not one
+// short of the window.
+TEST(BrightEdgeRegions, FindsBallsCutByTheEdgeShowingHalfOfOneOrMore) {
+  cv::Mat cr = neutral_plane();
+  const cv::Rect cut(0, 100, 16, 24);
+  cr(cut).setTo(175);
+  cr(cv::Rect(632, 300, 8, 24)).setTo(175);   // a third of a ball
+  cr(cv::Rect(300, 0, 24, 20)).setTo(90);     // green, below neutral
+  cr(cv::Rect(400, 0, 24, 12)).setTo(175);    // at the top, half as tall as wide: shows half
+  cr(cv::Rect(200, 200, 24, 24)).setTo(175);  // clear of the edge: the cascade's
+  const auto found = bright_edge_regions(cr, 20);
+  ASSERT_EQ(found.size(), 1u);
+  expect_near(found[0], cut, 4);
+  EXPECT_EQ(bright_edge_regions(cr, 12).size(), 2u) << "with a lower height, the top one too";
+  const auto windows = bright_edge_region_windows(cr, {20, 20}, 0.15);
+  ASSERT_EQ(windows.size(), 1u);
+  EXPECT_EQ(windows[0] & cut, cut);
+}
+
 }  // namespace
 }  // namespace percept::vision

@@ -305,6 +305,9 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       add_edge_regions(m, edge_region_windows(channel, channels.get(Channel::kGrey), m.cascade.window, m.info.margin), groups,
                        counts, ms);
     }
+    if (o.edge_regions && o.svm_stage && m.info.refine == Refine::kBlob) {
+      add_edge_regions(m, bright_edge_region_windows(channel, m.cascade.window, m.info.margin), groups, counts, ms);
+    }
     if (o.edge_regions && o.svm_stage && m.info.refine == Refine::kDarkBlob) {
       add_edge_regions(m,
                        dark_edge_region_windows(channels.get(Channel::kGrey), channels.get(Channel::kCr),

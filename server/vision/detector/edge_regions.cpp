@@ -43,6 +43,19 @@ std::vector<cv::Rect> regions_at_edge(cv::Mat& mask, Keep keep) {
   return out;
 }
 
+// The regions of `mask` at its edge at least `min_height_px` tall (image
+// pixels) that show at least kMinShown of an object about as wide as tall:
+// one at a side at least that share as wide as tall, one at the top at
+// least that share as tall as wide.
+std::vector<cv::Rect> half_shown_regions(cv::Mat& mask, int min_height_px) {
+  return regions_at_edge(mask, [&](int, const cv::Rect& box, int area) {
+    if (box.height * kFactor < min_height_px || area < kMinFill * box.area()) return false;
+    const bool side = box.x == 0 || box.br().x == mask.cols;
+    if (side && box.width < kMinShown * box.height) return false;
+    return !(box.y == 0 && box.height < kMinShown * box.width);
+  });
+}
+
 // The windows a cascade of window `window` and crop margin `margin` would
 // have had on `regions`: each one's object_crop, which may pass the edge.
 std::vector<cv::Rect> windows_on(const std::vector<cv::Rect>& regions, cv::Size image, cv::Size window, double margin) {
@@ -117,17 +130,26 @@ std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, 
       pm[x] = pg[x] < kMaxDarkGrey && grey_px ? 255 : 0;
     }
   }
-  return regions_at_edge(mask, [&](int, const cv::Rect& box, int area) {
-    if (box.height * kFactor < kMinDarkHeightPx || area < kMinFill * box.area()) return false;
-    const bool side = box.x == 0 || box.br().x == small.width;
-    if (side && box.width < kMinShown * box.height) return false;
-    return !(box.y == 0 && box.height < kMinShown * box.width);
-  });
+  return half_shown_regions(mask, kMinDarkHeightPx);
 }
 
 std::vector<cv::Rect> dark_edge_region_windows(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, cv::Size window,
                                                double margin) {
   return windows_on(dark_edge_regions(grey, cr, cb), grey.size(), window, margin);
+}
+
+std::vector<cv::Rect> bright_edge_regions(const cv::Mat& chroma, int min_height_px) {
+  CV_Assert(chroma.type() == CV_8UC1);
+  const cv::Size small(chroma.cols / kFactor, chroma.rows / kFactor);
+  if (small.width < 2 || small.height < 2) return {};
+  thread_local cv::Mat plane, mask;
+  area_resize(chroma, plane, small);
+  cv::threshold(plane, mask, 128 + kMinChroma - 1, 255, cv::THRESH_BINARY);
+  return half_shown_regions(mask, min_height_px);
+}
+
+std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size window, double margin) {
+  return windows_on(bright_edge_regions(chroma, window.height), chroma.size(), window, margin);
 }
 
 }  // namespace percept::vision

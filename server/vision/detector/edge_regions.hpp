@@ -41,6 +41,12 @@ std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, 
 std::vector<cv::Rect> dark_edge_region_windows(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, cv::Size window,
                                                double margin);
 
+// Balls cut by the image's edge likewise: the regions of a chroma plane
+// (the ball's Cr) at least 30 above neutral, at least the cascade's window
+// tall, showing at least half a ball as dark_edge_regions asks of robots.
+std::vector<cv::Rect> bright_edge_regions(const cv::Mat& chroma, int min_height_px);
+std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size window, double margin);
+
 // Whether region `label` of `labels` (8-bit or 32-bit labels; `box`, its
 // box there) lies on a robot's dark body: the grey just around it, a ring
 // two pixels wide inside the image, averages under 75 (`grey`: the grey
