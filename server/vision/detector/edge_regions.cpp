@@ -18,7 +18,7 @@ constexpr double kMinAround = 75;  // mean grey just around it: not on a robot's
 constexpr int kMaxDarkGrey = 70;    // a robot's body (grey 30-50 over 570-970 lux) is darker
 constexpr int kMaxDarkChroma = 24;  // and grey: |Cr - 128| + |Cb - 128| (team_classifier.cpp's bound too)
 constexpr int kMinDarkHeightPx = 24;
-constexpr double kMinShown = 0.5;   // of a robot's width (cut at a side) or height (at the top)
+constexpr double kMinShown = 0.5;   // of a robot or ball: its width when cut at a side, its height at the top
 
 // Every region of `mask` (255: in a region) that touches its left, top or
 // right edge, each flood-filled from its first edge pixel with a label of
