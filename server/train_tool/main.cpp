@@ -143,28 +143,17 @@ CascadeWindows cascade_windows(const vision::Cascade& c, const train::TrainingSe
   raw.min_size = {static_cast<int>(s.min_box_px), static_cast<int>(s.min_box_px)};
   raw.min_neighbors = 0;
   raw.outside = s.outside;
+  const vision::Refine refine = vision::parse_refine(s.refine);
   for (std::size_t i = 0; i < ts.backgrounds.size(); ++i) {
     const cv::Mat colour = cv::imread(ts.image_paths[i], cv::IMREAD_COLOR);
     const cv::Rect image({0, 0}, colour.size());
     std::vector<cv::Rect> candidates = vision::group_windows(vision::scan(c, ts.backgrounds[i].grey, raw), 1);
-    // Models refined by colour (goals), as a blob (the ball) or as a dark
-    // blob (robots) also get the detector's candidates from regions at the
-    // image's edge
-    // (edge_regions.hpp): the SVM stage learns from those too, the objects
+    // The detector's candidates from regions at the image's edge
+    // (edge_regions.hpp) too: the SVM stage learns from those, the objects
     // among them and what is none.
-    if (s.refine == "colour") {
-      const auto more = vision::edge_region_windows(ts.backgrounds[i].grey, vision::channel_of(colour, vision::Channel::kGrey),
-                                                    c.window, s.margin);
-      candidates.insert(candidates.end(), more.begin(), more.end());
-    } else if (s.refine == "blob") {
-      const auto more = vision::bright_edge_region_windows(ts.backgrounds[i].grey, c.window, s.margin);
-      candidates.insert(candidates.end(), more.begin(), more.end());
-    } else if (s.refine == "dark_blob") {
-      vision::FrameChannels planes(colour);
-      const auto more = vision::dark_edge_region_windows(planes.get(vision::Channel::kGrey), planes.get(vision::Channel::kCr),
-                                                         planes.get(vision::Channel::kCb), c.window, s.margin);
-      candidates.insert(candidates.end(), more.begin(), more.end());
-    }
+    vision::FrameChannels planes(colour);
+    const auto more = vision::edge_candidates(refine, ts.backgrounds[i].grey, planes, c.window, s.margin);
+    candidates.insert(candidates.end(), more.begin(), more.end());
     for (const cv::Rect& w : candidates) {
       const cv::Rect box = vision::object_box(w, s.margin) & image;
       bool hit = false;

@@ -107,9 +107,9 @@ std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, c
   return kept;
 }
 
-// Goals and robots cut by the image's edge (edge_regions.hpp): each
-// region's window not already under a cascade candidate joins the
-// candidates, seen by one window.
+// Objects cut by the image's edge (edge_regions.hpp): each region's window
+// not already under a cascade candidate joins the candidates, seen by one
+// window.
 void add_edge_regions(const ClassModel& m, const std::vector<cv::Rect>& windows, std::vector<cv::Rect>& groups,
                       std::vector<int>& counts, ModelStats& stats) {
   const std::size_t from_cascade = groups.size();
@@ -301,18 +301,8 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     // and one look at their consensus costs a tenth of looking at each.
     std::vector<int> counts;
     std::vector<cv::Rect> groups = group_windows(windows, std::max(1, o.scan.min_neighbors), &counts);
-    if (o.edge_regions && o.svm_stage && m.info.refine == Refine::kColour) {
-      add_edge_regions(m, edge_region_windows(channel, channels.get(Channel::kGrey), m.cascade.window, m.info.margin), groups,
-                       counts, ms);
-    }
-    if (o.edge_regions && o.svm_stage && m.info.refine == Refine::kBlob) {
-      add_edge_regions(m, bright_edge_region_windows(channel, m.cascade.window, m.info.margin), groups, counts, ms);
-    }
-    if (o.edge_regions && o.svm_stage && m.info.refine == Refine::kDarkBlob) {
-      add_edge_regions(m,
-                       dark_edge_region_windows(channels.get(Channel::kGrey), channels.get(Channel::kCr),
-                                                channels.get(Channel::kCb), m.cascade.window, m.info.margin),
-                       groups, counts, ms);
+    if (o.edge_regions && o.svm_stage) {
+      add_edge_regions(m, edge_candidates(m.info.refine, channel, channels, m.cascade.window, m.info.margin), groups, counts, ms);
     }
     std::vector<cv::Rect> kept;
     std::vector<double> scores;

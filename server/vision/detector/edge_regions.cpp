@@ -152,4 +152,20 @@ std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size
   return windows_on(bright_edge_regions(chroma, window.height), chroma.size(), window, margin);
 }
 
+std::vector<cv::Rect> edge_candidates(Refine refine, const cv::Mat& channel, FrameChannels& planes, cv::Size window,
+                                      double margin) {
+  switch (refine) {
+    case Refine::kColour:
+      return edge_region_windows(channel, planes.get(Channel::kGrey), window, margin);
+    case Refine::kBlob:
+      return bright_edge_region_windows(channel, window, margin);
+    case Refine::kDarkBlob:
+      return dark_edge_region_windows(planes.get(Channel::kGrey), planes.get(Channel::kCr), planes.get(Channel::kCb), window,
+                                      margin);
+    case Refine::kNone:
+      break;
+  }
+  return {};
+}
+
 }  // namespace percept::vision

@@ -16,6 +16,9 @@
 
 #include <opencv2/core.hpp>
 
+#include "vision/detector/box_refine.hpp"
+#include "vision/detector/channel.hpp"
+
 namespace percept::vision {
 
 // The regions' boxes, in image pixels. `grey`: the frame's grey plane.
@@ -46,6 +49,15 @@ std::vector<cv::Rect> dark_edge_region_windows(const cv::Mat& grey, const cv::Ma
 // tall, showing at least half a ball as dark_edge_regions asks of robots.
 std::vector<cv::Rect> bright_edge_regions(const cv::Mat& chroma, int min_height_px);
 std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size window, double margin);
+
+// The candidates from regions at the image's edge for a model refined by
+// `refine`, of cascade window `window` and crop margin `margin` on its
+// `channel` of the frame whose planes are `planes`: colour (goals)
+// edge_region_windows, blob (the ball) bright_edge_region_windows,
+// dark_blob (robots) dark_edge_region_windows, none none. Detector and
+// percept-train (whose SVM stage learns from them) both take them here.
+std::vector<cv::Rect> edge_candidates(Refine refine, const cv::Mat& channel, FrameChannels& planes, cv::Size window,
+                                      double margin);
 
 // Whether region `label` of `labels` (8-bit or 32-bit labels; `box`, its
 // box there) lies on a robot's dark body: the grey just around it, a ring
