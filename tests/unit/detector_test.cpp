@@ -13,6 +13,41 @@
 namespace percept::vision {
 namespace {
 
+// Image `index` of `percept-sim dataset --set seed=N` made again, at
+// `lux`, with its camera pose.
+struct DatasetImage {
+  sim::World world;
+  sim::RenderedFrame frame;
+  Eigen::Isometry3d pose;
+};
+DatasetImage dataset_image(std::uint64_t dataset_seed, std::uint64_t index, double lux) {
+  const sim::Renderer r({}, {}, sim::FieldSpec{}, dataset_seed);
+  const std::uint64_t seed = sim::dataset_image_seed(dataset_seed, index);
+  DatasetImage d;
+  d.world = sim::random_world(seed, {}, sim::FieldSpec{});
+  sim::RenderOptions ro;
+  ro.lux = lux;
+  d.frame = r.render(d.world, ro, seed);
+  d.pose = r.head().camera_in_robot(d.world.self.pan_deg, d.world.self.tilt_deg);
+  return d;
+}
+
+// `truth` is found (IoU >= 0.5) with the candidates from regions at the
+// image's edge, and not without them.
+void expect_found_only_from_its_edge_region(const Detector& detector, const DatasetImage& d, const cv::Rect& truth) {
+  const auto found_on = [&](const std::vector<Detection>& dets) {
+    return std::any_of(dets.begin(), dets.end(), [&](const Detection& x) { return eval::iou(x.box, truth) >= 0.5; });
+  };
+  DetectOptions o;
+  o.edge_regions = false;
+  EXPECT_FALSE(found_on(detector.detect(d.frame.image, o, &d.pose))) << "the cascade alone";
+  o.edge_regions = true;
+  std::vector<ModelStats> stats;
+  EXPECT_TRUE(found_on(detector.detect(d.frame.image, o, &d.pose, &stats)));
+  ASSERT_EQ(stats.size(), 1u);
+  EXPECT_GE(stats[0].edge_candidates, 1);
+}
+
 // The shipped ball model on a rendered frame: a ball 60 cm ahead.
 TEST(Detector, MinConfidenceDropsTheLessSureDetectionsOnly) {
   const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"ball"});
@@ -98,20 +133,14 @@ TEST(Detector, ARobotsMarkerSeenCloseIsNoGoal) {
 TEST(Detector, AMarkerInsideARobotsBoxIsNoGoal) {
   const Detector goals = Detector::load(PERCEPT_SOURCE_DIR "/models", {"goal"});
   const Detector both = Detector::load(PERCEPT_SOURCE_DIR "/models", {"goal", "robot"});
-  const sim::Renderer r({}, {}, sim::FieldSpec{}, 991);  // as percept-sim dataset --set seed=991
   const DetectOptions o;  // perceptd's
   for (const auto& [image, lux] : {std::pair{418, 920.0}, std::pair{583, 660.0}}) {
-    const std::uint64_t seed = sim::dataset_image_seed(991, static_cast<std::uint64_t>(image));
-    const sim::World w = sim::random_world(seed, {}, sim::FieldSpec{});
-    sim::RenderOptions ro;
-    ro.lux = lux;
-    const auto frame = r.render(w, ro, seed);
-    const Eigen::Isometry3d pose = r.head().camera_in_robot(w.self.pan_deg, w.self.tilt_deg);
-    const auto alone = goals.detect(frame.image, o, &pose);
+    const DatasetImage d = dataset_image(991, static_cast<std::uint64_t>(image), lux);
+    const auto alone = goals.detect(d.frame.image, o, &d.pose);
     ASSERT_EQ(alone.size(), 1u) << "image " << image << ": the marker taken for a goal";
-    const auto found = both.detect(frame.image, o, &pose);
-    EXPECT_TRUE(std::none_of(found.begin(), found.end(), [](const Detection& d) { return d.cls == "goal"; })) << image;
-    const auto robot = std::find_if(found.begin(), found.end(), [](const Detection& d) { return d.cls == "robot"; });
+    const auto found = both.detect(d.frame.image, o, &d.pose);
+    EXPECT_TRUE(std::none_of(found.begin(), found.end(), [](const Detection& x) { return x.cls == "goal"; })) << image;
+    const auto robot = std::find_if(found.begin(), found.end(), [](const Detection& x) { return x.cls == "robot"; });
     ASSERT_NE(robot, found.end()) << image;
     EXPECT_GE((alone[0].box & robot->box).area(), kInsideRobot * alone[0].box.area()) << image;
     EXPECT_EQ(robot->team, "yellow") << image;
@@ -125,29 +154,13 @@ TEST(Detector, AMarkerInsideARobotsBoxIsNoGoal) {
 // takes it.
 TEST(Detector, ARobotCutByTheImagesCornerIsFoundByItsDarkRegionAtTheEdge) {
   const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
-  const sim::Renderer r({}, {}, sim::FieldSpec{}, 777);
-  const std::uint64_t seed = sim::dataset_image_seed(777, 848);
-  const sim::World w = sim::random_world(seed, {}, sim::FieldSpec{});
-  sim::RenderOptions ro;
-  ro.lux = 780;
-  const auto frame = r.render(w, ro, seed);
-  const auto cut = std::find_if(frame.objects.begin(), frame.objects.end(), [](const auto& o) {
+  const DatasetImage d = dataset_image(777, 848, 780);
+  const auto cut = std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) {
     return (o.kind == sim::Kind::kOpponent || o.kind == sim::Kind::kTeammate) && o.box.y == 0 && o.box.br().x == 640;
   });
-  ASSERT_NE(cut, frame.objects.end());
+  ASSERT_NE(cut, d.frame.objects.end());
   ASSERT_GE(cut->visible_fraction, 0.5);
-  const Eigen::Isometry3d pose = r.head().camera_in_robot(w.self.pan_deg, w.self.tilt_deg);
-  const auto found_on = [&](const std::vector<Detection>& dets) {
-    return std::any_of(dets.begin(), dets.end(), [&](const Detection& d) { return eval::iou(d.box, cut->box) >= 0.5; });
-  };
-  DetectOptions o;
-  o.edge_regions = false;
-  EXPECT_FALSE(found_on(detector.detect(frame.image, o, &pose))) << "the cascade alone";
-  o.edge_regions = true;
-  std::vector<ModelStats> stats;
-  EXPECT_TRUE(found_on(detector.detect(frame.image, o, &pose, &stats)));
-  ASSERT_EQ(stats.size(), 1u);
-  EXPECT_GE(stats[0].edge_candidates, 1);
+  expect_found_only_from_its_edge_region(detector, d, cut->box);
 }
 
 // A ball cut by the image's right edge (first held-out set, seed 777,
@@ -155,28 +168,13 @@ TEST(Detector, ARobotCutByTheImagesCornerIsFoundByItsDarkRegionAtTheEdge) {
 // the edge (bright_edge_regions), not without it.
 TEST(Detector, ABallCutByTheImagesEdgeIsFoundByItsRegionAtTheEdge) {
   const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"ball"});
-  const sim::Renderer r({}, {}, sim::FieldSpec{}, 777);
-  const std::uint64_t seed = sim::dataset_image_seed(777, 112);
-  const sim::World w = sim::random_world(seed, {}, sim::FieldSpec{});
-  sim::RenderOptions ro;
-  ro.lux = 920;
-  const auto frame = r.render(w, ro, seed);
-  const auto ball = std::find_if(frame.objects.begin(), frame.objects.end(), [](const auto& o) { return o.kind == sim::Kind::kBall; });
-  ASSERT_NE(ball, frame.objects.end());
+  const DatasetImage d = dataset_image(777, 112, 920);
+  const auto ball =
+      std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) { return o.kind == sim::Kind::kBall; });
+  ASSERT_NE(ball, d.frame.objects.end());
   ASSERT_EQ(ball->box.br().x, 640) << "cut by the right edge";
   ASSERT_GE(ball->visible_fraction, 0.5);
-  const Eigen::Isometry3d pose = r.head().camera_in_robot(w.self.pan_deg, w.self.tilt_deg);
-  const auto found_on = [&](const std::vector<Detection>& dets) {
-    return std::any_of(dets.begin(), dets.end(), [&](const Detection& d) { return eval::iou(d.box, ball->box) >= 0.5; });
-  };
-  DetectOptions o;
-  o.edge_regions = false;
-  EXPECT_FALSE(found_on(detector.detect(frame.image, o, &pose))) << "the cascade alone";
-  o.edge_regions = true;
-  std::vector<ModelStats> stats;
-  EXPECT_TRUE(found_on(detector.detect(frame.image, o, &pose, &stats)));
-  ASSERT_EQ(stats.size(), 1u);
-  EXPECT_GE(stats[0].edge_candidates, 1);
+  expect_found_only_from_its_edge_region(detector, d, ball->box);
 }
 
 // The field's grey obstacle, of a robot's size and shape, where a robot
