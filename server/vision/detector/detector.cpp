@@ -340,8 +340,9 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       if (d.confidence < o.min_confidence) continue;
       // Two windows apart enough to pass the suppression may refine to one
       // box (a robot cut by the image's edge: both find its dark body).
+      // One-per-team models (goals) merge their parts afterwards instead.
       const auto same = [&d](const Detection& e) { return one_object(e.box, d.box); };
-      if (std::any_of(out.begin() + static_cast<long>(first), out.end(), same)) continue;
+      if (!m.info.one_per_team && std::any_of(out.begin() + static_cast<long>(first), out.end(), same)) continue;
       out.push_back(d);
       team_windows.push_back(team_window(m, kept[i], d.box, bgr.size()));
     }
