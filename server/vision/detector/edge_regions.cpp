@@ -1,7 +1,6 @@
 #include "vision/detector/edge_regions.hpp"
 
 #include <cstdint>
-#include <cstdlib>
 
 #include <opencv2/imgproc.hpp>
 
@@ -15,8 +14,7 @@ constexpr int kFactor = 4;        // image px per plane px read
 constexpr int kMinChroma = 30;    // off neutral, as box refinement's refine_colour
 constexpr double kMinFill = 0.3;  // of its box: a region, not a thin line along the edge
 constexpr double kMinAround = 75;  // mean grey just around it: not on a robot's dark body
-constexpr int kMaxDarkGrey = 70;    // a robot's body (grey 30-50 over 570-970 lux) is darker
-constexpr int kMaxDarkChroma = 24;  // and grey: |Cr - 128| + |Cb - 128| (team_classifier.cpp's bound too)
+constexpr int kMaxDarkGrey = 70;    // a robot's body (grey 30-50 over 570-970 lux) is darker, and grey (kMaxBodyChroma)
 constexpr int kMinDarkHeightPx = 24;
 constexpr double kMinShown = 0.5;   // of a robot or ball: its width when cut at a side, its height at the top
 
@@ -126,8 +124,7 @@ std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, 
     const std::uint8_t *pg = g.ptr<std::uint8_t>(y), *pr = r.ptr<std::uint8_t>(y), *pb = b.ptr<std::uint8_t>(y);
     std::uint8_t* pm = mask.ptr<std::uint8_t>(y);
     for (int x = 0; x < small.width; ++x) {
-      const bool grey_px = std::abs(pr[x] - 128) + std::abs(pb[x] - 128) <= kMaxDarkChroma;
-      pm[x] = pg[x] < kMaxDarkGrey && grey_px ? 255 : 0;
+      pm[x] = pg[x] < kMaxDarkGrey && body_grey(pr[x], pb[x]) ? 255 : 0;
     }
   }
   return half_shown_regions(mask, kMinDarkHeightPx);

@@ -12,6 +12,7 @@
 // goals and 4 % of those that are). They go on to the model's SVM stage
 // like the cascade's candidates, which rejects the rest that is not a goal.
 
+#include <cstdlib>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -58,6 +59,13 @@ std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size
 // percept-train (whose SVM stage learns from them) both take them here.
 std::vector<cv::Rect> edge_candidates(Refine refine, const cv::Mat& channel, FrameChannels& planes, cv::Size window,
                                       double margin);
+
+// A robot's body is dark grey: within this of neutral in |Cr - 128| +
+// |Cb - 128| (the simulator's bodies are within 6; a blue goal is 50 off).
+// The team classifier reads markers off such pixels; dark_edge_regions
+// finds bodies by them.
+constexpr int kMaxBodyChroma = 24;
+inline bool body_grey(int cr, int cb) { return std::abs(cr - 128) + std::abs(cb - 128) <= kMaxBodyChroma; }
 
 // Whether region `label` of `labels` (8-bit or 32-bit labels; `box`, its
 // box there) lies on a robot's dark body: the grey just around it, a ring

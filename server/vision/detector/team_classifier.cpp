@@ -1,11 +1,11 @@
 #include "vision/detector/team_classifier.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/detector/edge_regions.hpp"
 #include "vision/haar/area_resize.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 #include "vision/haar/model_file.hpp"
@@ -13,10 +13,6 @@
 namespace percept::vision {
 
 namespace {
-
-// A robot's body is dark grey: within this of neutral in |Cr - 128| +
-// |Cb - 128| (the simulator's bodies are within 6; a blue goal is 50 off).
-constexpr int kMaxBodyChroma = 24;
 
 // The pixels where the colour is, in YCrCb.
 std::vector<cv::Vec3b> colour_region(const cv::Mat& bgr, TeamFeatures kind, double margin) {
@@ -51,7 +47,7 @@ std::vector<cv::Vec3b> colour_region(const cv::Mat& bgr, TeamFeatures kind, doub
   for (int r = 0; r < kSide; ++r) {
     for (int c = 0; c < kSide; ++c) {
       const cv::Vec3b& p = ycc.at<cv::Vec3b>(r, c);
-      if (std::abs(p[1] - 128) + std::abs(p[2] - 128) > kMaxBodyChroma) dark.at<std::uint8_t>(r, c) = 0;
+      if (!body_grey(p[1], p[2])) dark.at<std::uint8_t>(r, c) = 0;
     }
   }
   const cv::Rect box = object_box({0, 0, kSide, kSide}, margin);
