@@ -167,7 +167,7 @@ vision:
   min_neighbors: 1
   # search each window size only where an object on the floor has that size [boolean, default true]
   ground_prior: true
-  # models refined by colour (goals) also give their SVM stage the large regions of their colour at the image's edge (goals seen close, which no window of the cascade's shape holds), models refined as a dark blob (robots) the dark grey regions there (robots cut by the edge, which the ground prior gives no window) [boolean, default true]
+  # models refined by colour (goals) also give their SVM stage the large regions of their colour at the image's edge (goals seen close, which no window of the cascade's shape holds), models refined as a blob (the ball) or a dark blob (robots) their bright or dark grey regions there (objects cut by the edge, which the ground prior gives no window) [boolean, default true]
   edge_regions: true
   # box heights allowed off the ground prior (fraction); 0: each model's own, its training objects' size spread plus half a scale step [number, default 0]
   prior_tolerance: 0

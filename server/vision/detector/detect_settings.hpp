@@ -12,23 +12,18 @@
 
 namespace percept::vision {
 
-struct DetectSettings {
-  DetectSettings();  // DetectOptions' defaults
-
-  std::uint32_t min_size_px;
-  double scale_factor;
-  std::uint32_t min_neighbors;
-  bool ground_prior;
-  bool edge_regions;
-  double prior_tolerance;
-  double min_confidence;
-
+class DetectSettings {
+ public:
   // As `<prefix>min_size_px` and so on (perceptd and percept-eval: "vision.").
   void register_all(settings::Registry& registry, const std::string& prefix);
   // Throws std::invalid_argument naming the setting that is out of range.
   DetectOptions options() const;
 
  private:
+  DetectOptions options_;  // the registry writes the rest straight into it
+  // The scan's integers, which the registry reads as unsigned.
+  std::uint32_t min_size_px_ = static_cast<std::uint32_t>(options_.scan.min_size.width);
+  std::uint32_t min_neighbors_ = static_cast<std::uint32_t>(options_.scan.min_neighbors);
   std::string prefix_ = "vision.";  // register_all's, for the messages
 };
 

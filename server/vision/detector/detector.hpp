@@ -104,8 +104,9 @@ struct DetectOptions {
   bool svm_stage = true;      // false: the cascade alone (to compare)
   // Models that refine by colour (goals) also hand their SVM stage the
   // large regions of their colour at the image's edge (goals seen close),
-  // models refined as a dark blob (robots) the dark grey regions there
-  // (robots cut by the edge): edge_regions.hpp. Not without the SVM stage.
+  // models refined as a blob (the ball) or a dark blob (robots) their
+  // bright or dark grey regions there (objects cut by the edge):
+  // edge_candidates, edge_regions.hpp. Not without the SVM stage.
   bool edge_regions = true;
   // Detections less sure than this are dropped (0..1; the SVM stage's own
   // threshold gives 0.5, so up to 0.5 it changes nothing).
