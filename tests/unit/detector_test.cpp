@@ -228,5 +228,44 @@ TEST(Detector, ARobotBehindIsNotGivenTheMarkerOfTheOneInFront) {
   EXPECT_EQ(found[1].team, "") << "not the front robot's blue";
 }
 
+// A robot standing at a box's bottom row has one height there: a box of
+// that height is whole, one of half of it a part; boxes cut by the image's
+// top or bottom are neither.
+TEST(Detector, ABoxShortForWhereItStandsIsAPart) {
+  const sim::Renderer r({}, {}, sim::FieldSpec{});
+  const Eigen::Isometry3d pose = r.head().camera_in_robot(0, 30);
+  const GroundPrior prior(r.camera(), pose, Profile{Shape::kBox, 15.4});
+  const cv::Rect image(0, 0, 640, 480);
+  const auto range = prior.height_range(300);
+  ASSERT_TRUE(range);
+  const int standing = static_cast<int>(std::lround((range->first + range->second) / 2));
+  EXPECT_FALSE(short_for_its_row(prior, {300, 300 - standing, standing, standing}, image));
+  EXPECT_TRUE(short_for_its_row(prior, {300, 300 - standing / 2, standing, standing / 2}, image));
+  EXPECT_FALSE(short_for_its_row(prior, {300, 0, standing, standing / 2}, image)) << "cut by the top";
+  EXPECT_FALSE(short_for_its_row(prior, {300, 480 - standing / 2, standing, standing / 2}, image)) << "cut by the bottom";
+}
+
+// A robot half hidden behind another (second held-out set, seed 991,
+// image 876, 570 lux: 40x35 px in view, behind one of 73x66): a window too
+// small for it, on the part above the front robot's top face, scores
+// higher in the SVM stage than the window on the whole of it. The part,
+// short for its row, goes after whole objects in the suppression: the
+// robot is found, and the part is no false alarm.
+TEST(Detector, ARobotHalfHiddenIsFoundWholeNotByAWindowOnItsPart) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const DatasetImage d = dataset_image(991, 876, 570);
+  std::vector<cv::Rect> robots;
+  for (const auto& o : d.frame.objects) {
+    if (o.kind == sim::Kind::kOpponent || o.kind == sim::Kind::kTeammate) robots.push_back(o.box);
+  }
+  ASSERT_EQ(robots.size(), 2u);
+  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+  for (const cv::Rect& robot : robots) {
+    EXPECT_TRUE(std::any_of(found.begin(), found.end(), [&](const Detection& x) { return eval::iou(x.box, robot) >= 0.5; }))
+        << robot;
+  }
+  EXPECT_EQ(found.size(), 2u);
+}
+
 }  // namespace
 }  // namespace percept::vision

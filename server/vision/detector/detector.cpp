@@ -83,24 +83,26 @@ Detector Detector::load(const std::string& dir, const std::vector<std::string>& 
 
 namespace {
 
-// Non-maximum suppression: best score first, dropping any window that
+// Non-maximum suppression: whole objects before parts (`part`, see
+// short_for_its_row), then best score first, dropping any window that
 // overlaps a kept one by IoU > 0.3, or that lies mostly (60 %) inside it or
-// it inside this one, unless this one has more than twice its `support`
-// (windows grouped): a window of two on the part of a robot behind that
-// shows beside the one in front, inside the front one's window of thirty,
-// must not drop the front one.
+// it inside this one, unless this one has more `support` (windows grouped)
+// than it: a window of two on the part of a robot behind that shows beside
+// the one in front, inside the front one's window of one, must not be
+// dropped by it (nor the front one by it if it had thirty).
 std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, const std::vector<double>& scores,
-                                           const std::vector<int>& support) {
+                                           const std::vector<int>& support, const std::vector<bool>& part) {
   std::vector<std::size_t> order(boxes.size()), kept;
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] > scores[b]; });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return part[a] != part[b] ? part[b] : scores[a] > scores[b]; });
   for (const std::size_t i : order) {
     bool clear = true;
     for (const std::size_t k : kept) {
       const double inter = (boxes[i] & boxes[k]).area();
       const double uni = boxes[i].area() + boxes[k].area() - inter;
       const bool inside = inter > 0.6 * std::min(boxes[i].area(), boxes[k].area());
-      if (inter > 0.3 * uni || (inside && support[k] * 2 >= support[i])) clear = false;
+      if (inter > 0.3 * uni || (inside && support[k] >= support[i])) clear = false;
     }
     if (clear) kept.push_back(i);
   }
@@ -187,6 +189,26 @@ void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vecto
   }
 }
 
+// The box of a candidate window `window` of model `m`: its object box in
+// the image, refined by the model's refinement (box_refine.hpp); nullopt
+// when it is empty, or when colour refinement finds no colour there (a
+// false alarm).
+std::optional<cv::Rect> refined_box(const ClassModel& m, const cv::Rect& window, const cv::Rect& image, const cv::Mat& channel,
+                                    FrameChannels& channels) {
+  const cv::Rect box = object_box(window, m.info.margin) & image;
+  if (box.empty()) return std::nullopt;
+  switch (m.info.refine) {
+    case Refine::kBlob:
+    case Refine::kDarkBlob:
+      return refine_blob(channel, window, box, m.info.refine == Refine::kDarkBlob).value_or(box);
+    case Refine::kColour:
+      return refine_colour(channel, window, channels.get(Channel::kGrey), channels.get(Channel::kCr));
+    case Refine::kNone:
+      break;
+  }
+  return box;
+}
+
 // Two boxes of one object: IoU over 0.5.
 bool one_object(const cv::Rect& a, const cv::Rect& b) {
   const double inter = (a & b).area();
@@ -213,6 +235,12 @@ void keep_one_class_per_object(std::vector<Detection>& dets) {
     }
   }
   erase_marked(dets, drop);
+}
+
+bool short_for_its_row(const GroundPrior& prior, const cv::Rect& box, const cv::Rect& image) {
+  if (box.y <= image.y || box.br().y >= image.br().y) return false;
+  const auto range = prior.height_range(box.br().y);
+  return range && box.height < kMinStandingHeight * (range->first + range->second) / 2;
 }
 
 void drop_goals_on_robots(std::vector<Detection>& dets) {
@@ -321,20 +349,26 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     ms.svm_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
     ms.cascade_accepted = static_cast<long>(groups.size()) - ms.edge_candidates;
     ms.svm_rejected = static_cast<long>(groups.size() - kept.size());
+    // Each candidate's box (refined_box; nullopt: a false alarm). With the
+    // ground prior, blob refinements tell parts from whole objects before
+    // the suppression (short_for_its_row); otherwise, and for colour
+    // refinement (the dearer, 0.1 ms a frame more for goals before it),
+    // only the suppression's survivors are refined.
+    const bool parts_first = prior && m.info.refine != Refine::kColour;
+    std::vector<std::optional<cv::Rect>> boxes(kept.size());
+    std::vector<bool> part(kept.size(), false);
+    for (std::size_t i = 0; parts_first && i < kept.size(); ++i) {
+      boxes[i] = refined_box(m, kept[i], image, channel, channels);
+      part[i] = boxes[i] && short_for_its_row(*prior, *boxes[i], image);
+    }
     const std::size_t first = out.size();
     std::vector<cv::Rect> team_windows;  // per detection from `first`
-    for (const std::size_t i : suppress_overlaps(kept, scores, support)) {
+    for (const std::size_t i : suppress_overlaps(kept, scores, support, part)) {
+      if (!parts_first) boxes[i] = refined_box(m, kept[i], image, channel, channels);
+      if (!boxes[i]) continue;
       Detection d;
       d.cls = m.info.cls;
-      d.box = object_box(kept[i], m.info.margin) & image;
-      if (d.box.empty()) continue;
-      if (m.info.refine == Refine::kBlob || m.info.refine == Refine::kDarkBlob) {
-        if (const auto r = refine_blob(channel, kept[i], d.box, m.info.refine == Refine::kDarkBlob)) d.box = *r;
-      } else if (m.info.refine == Refine::kColour) {
-        const auto r = refine_colour(channel, kept[i], channels.get(Channel::kGrey), channels.get(Channel::kCr));
-        if (!r) continue;  // not of a colour: a false alarm
-        d.box = *r;
-      }
+      d.box = *boxes[i];
       d.centroid = {d.box.x + d.box.width / 2.0, d.box.y + d.box.height / 2.0};
       d.confidence = o.svm_stage ? SvmStage::confidence(scores[i]) : 0.5;
       if (d.confidence < o.min_confidence) continue;

@@ -131,6 +131,17 @@ void keep_one_class_per_object(std::vector<Detection>& detections);
 constexpr double kInsideRobot = 0.7;
 void drop_goals_on_robots(std::vector<Detection>& detections);
 
+// Whether a detection's box (refined), not cut by the image's top or
+// bottom, is under kMinStandingHeight of the height of an object standing
+// on the floor at its bottom row: a part of one, such as the part of a
+// robot behind that shows above the top face of the one in front, found
+// by a window too small for the whole robot (and taken by the SVM stage,
+// which learnt half-hidden robots too). Non-maximum suppression in
+// Detector::detect puts such parts after whole objects (second held-out
+// set: one robot more found and one false alarm fewer; nothing else moved).
+constexpr double kMinStandingHeight = 0.85;
+bool short_for_its_row(const GroundPrior& prior, const cv::Rect& box, const cv::Rect& image);
+
 class Detector {
  public:
   // Loads <dir>/<model>/ for each model; throws std::runtime_error naming
