@@ -97,6 +97,27 @@ TEST(Detector, AGoalSeenCloseIsFoundByItsRegionAtTheImagesEdge) {
   }
 }
 
+// A yellow goal cut by the image's left edge (second held-out set, seed
+// 991, image 74, 780 lux: 115x33 px in view): the cascade has windows on
+// it, all of which the goal SVM rejects; its region at the edge, which
+// they would cover were they accepted, is found.
+TEST(Detector, AGoalWhoseCascadeWindowsTheSvmRejectsIsFoundByItsRegionAtTheEdge) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"goal"});
+  const DatasetImage d = dataset_image(991, 74, 780);
+  const auto goal =
+      std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) { return o.kind == sim::Kind::kGoal; });
+  ASSERT_NE(goal, d.frame.objects.end());
+  ASSERT_EQ(goal->box.x, 0) << "cut by the left edge";
+  std::vector<ModelStats> stats;
+  DetectOptions o;
+  o.edge_regions = false;
+  EXPECT_TRUE(detector.detect(d.frame.image, o, &d.pose, &stats).empty()) << "the cascade and SVM alone";
+  ASSERT_EQ(stats.size(), 1u);
+  EXPECT_GE(stats[0].cascade_accepted, 1);
+  EXPECT_EQ(stats[0].svm_rejected, stats[0].cascade_accepted);
+  expect_found_only_from_its_edge_region(detector, d, goal->box);
+}
+
 // A robot close in front, its blue marker a large region of the goals' Cb
 // at the image's top edge: it sits on the robot's dark body, so it is not
 // even handed to the SVM stage as a goal.

@@ -110,15 +110,25 @@ std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, c
 }
 
 // Objects cut by the image's edge (edge_regions.hpp): each region's window
-// not already under a cascade candidate joins the candidates, seen by one
-// window.
-void add_edge_regions(const ClassModel& m, const std::vector<cv::Rect>& windows, std::vector<cv::Rect>& groups,
-                      std::vector<int>& counts, ModelStats& stats) {
-  const std::size_t from_cascade = groups.size();
+// not already under a cascade candidate (the first `decisions.size()` of
+// `groups`, each with the SVM stage's decision) joins the candidates, seen
+// by one window. For balls and goals, whose region at the edge is one
+// object, only candidates the SVM stage took count: a goal at the image's
+// left edge, all of whose three windows the goal SVM rejected, is found
+// by its region (second held-out set, 780 lux: 94.1 -> 100 %), and a ball
+// so too (first set: 99.76 -> 99.88 %), with no false alarm more. A
+// robot's dark region at the edge is often the bodies of several robots
+// joined, which rejected windows on it had rightly turned down: there any
+// cascade candidate counts (else, on the second set, two false alarms
+// more and no robot found more).
+void add_edge_regions(const ClassModel& m, const std::vector<cv::Rect>& windows, const std::vector<double>& decisions,
+                      std::vector<cv::Rect>& groups, std::vector<int>& counts, ModelStats& stats) {
+  const bool any_covers = m.info.refine == Refine::kDarkBlob;
   for (const cv::Rect& window : windows) {
     const cv::Rect box = object_box(window, m.info.margin);
     bool covered = false;
-    for (std::size_t g = 0; g < from_cascade; ++g) {
+    for (std::size_t g = 0; g < decisions.size(); ++g) {
+      if (!any_covers && decisions[g] <= 0) continue;
       const cv::Rect b = object_box(groups[g], m.info.margin);
       const double inter = (b & box).area();
       covered = covered || inter > 0.3 * (b.area() + box.area() - inter);
@@ -329,18 +339,26 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     // and one look at their consensus costs a tenth of looking at each.
     std::vector<int> counts;
     std::vector<cv::Rect> groups = group_windows(windows, std::max(1, o.scan.min_neighbors), &counts);
+    std::vector<double> decisions;  // per group, from the SVM stage
+    const auto decide = [&] {       // the groups from decisions.size() on
+      for (std::size_t g = decisions.size(); g < groups.size(); ++g) {
+        // The cascade alone ranks its groups by how many windows agree.
+        decisions.push_back(o.svm_stage ? m.svm.decision(shrunk_window(bgr, groups[g], m.svm.window())) : counts[g]);
+      }
+    };
     if (o.edge_regions && o.svm_stage) {
-      add_edge_regions(m, edge_candidates(m.info.refine, channel, channels, m.cascade.window, m.info.margin), groups, counts, ms);
+      decide();
+      add_edge_regions(m, edge_candidates(m.info.refine, channel, channels, m.cascade.window, m.info.margin), decisions,
+                       groups, counts, ms);
     }
+    decide();
     std::vector<cv::Rect> kept;
     std::vector<double> scores;
     std::vector<int> support;
     for (std::size_t g = 0; g < groups.size(); ++g) {
-      // The cascade alone ranks its groups by how many windows agree.
-      const double d = o.svm_stage ? m.svm.decision(shrunk_window(bgr, groups[g], m.svm.window())) : counts[g];
-      if (d > 0) {
+      if (decisions[g] > 0) {
         kept.push_back(groups[g]);
-        scores.push_back(d);
+        scores.push_back(decisions[g]);
         support.push_back(counts[g]);
       }
     }
