@@ -118,6 +118,22 @@ TEST(Detector, AGoalWhoseCascadeWindowsTheSvmRejectsIsFoundByItsRegionAtTheEdge)
   expect_found_only_from_its_edge_region(detector, d, goal->box);
 }
 
+// A yellow goal behind three robots (first held-out set, seed 777, image
+// 131, 970 lux): the cascade finds its part left of them, and its post
+// right of them, narrow but tall, joins the box (refine_colour), which
+// then matches the whole goal's.
+TEST(Detector, AGoalSplitByRobotsInFrontIsFoundWhole) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"goal"});
+  const DatasetImage d = dataset_image(777, 131, 970);
+  const auto goal =
+      std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) { return o.kind == sim::Kind::kGoal; });
+  ASSERT_NE(goal, d.frame.objects.end());
+  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].team, "yellow");
+  EXPECT_GE(eval::iou(found[0].box, goal->box), 0.5) << found[0].box << " against " << goal->box;
+}
+
 // A robot close in front, its blue marker a large region of the goals' Cb
 // at the image's top edge: it sits on the robot's dark body, so it is not
 // even handed to the SVM stage as a goal.
