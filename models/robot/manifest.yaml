@@ -9,12 +9,13 @@ channel: grey
 shape: box
 refine: dark_blob
 one_per_team: false
+marker_share: 0.55
 teams: [blue, yellow]
 model: cascade+svm
 dataset: build/datasets/train
 images: 1500
 positives: 3260
-training_seconds: 146.782
+training_seconds: 127.869
 stages_trained: 15
 features_used: 228
 svm_negatives: 2500
@@ -46,6 +47,7 @@ settings:
     margin: 0.15
     outside: 0.5
     object_size_cm: 0
+    marker_share: 0.55
     seed: 1
     threads: 2
   camera:

@@ -38,6 +38,7 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
   t.cascade_accepted += st.cascade_accepted;
   t.svm_rejected += st.svm_rejected;
   t.edge_candidates += st.edge_candidates;
+  t.marker_candidates += st.marker_candidates;
   if (t.rejected_at.size() < st.scan.rejected_at.size()) t.rejected_at.resize(st.scan.rejected_at.size(), 0);
   for (std::size_t i = 0; i < st.scan.rejected_at.size(); ++i) t.rejected_at[i] += st.scan.rejected_at[i];
 

@@ -46,7 +46,7 @@ struct Tally {
   double prior_ms = 0, channel_ms = 0, resize_ms = 0, integral_ms = 0, windows_ms = 0;  // of cascade_ms
   long band_pixels = 0;
   std::vector<long> rejected_at;  // windows rejected per stage
-  long windows = 0, cascade_accepted = 0, svm_rejected = 0, edge_candidates = 0;
+  long windows = 0, cascade_accepted = 0, svm_rejected = 0, edge_candidates = 0, marker_candidates = 0;
   std::vector<cv::Rect> missed, false_alarm_boxes, wrong_team;  // of the last image scored
 };
 

@@ -95,6 +95,7 @@ void print_details(const std::map<Row, eval::Tally>& tally) {
     for (long r : t.rejected_at) std::printf(" %.0f", static_cast<double>(r) / n);
     std::printf("; %.1f accepted by the cascade", static_cast<double>(t.cascade_accepted) / n);
     if (t.edge_candidates > 0) std::printf(" and %.2f regions at the image's edge", static_cast<double>(t.edge_candidates) / n);
+    if (t.marker_candidates > 0) std::printf(" and %.2f windows under markers", static_cast<double>(t.marker_candidates) / n);
     std::printf(", %.1f of them rejected by the SVM\n", static_cast<double>(t.svm_rejected) / n);
     std::printf("  cascade %.2f ms per frame: ground prior %.2f, channel %.2f, resizing %.2f, integral tables %.2f, "
                 "windows %.2f (%.2f Mpx of bands)\n",

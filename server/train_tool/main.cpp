@@ -67,6 +67,7 @@ struct TrainSettings {
   double margin = 0.15;
   double outside = 0;
   double object_size_cm = 0;
+  double marker_share = 0;
   std::uint32_t seed = 1;
   std::uint32_t threads = 2;
   camera::Intrinsics intrinsics;
@@ -108,6 +109,9 @@ struct TrainSettings {
     r.add("train.outside", &outside, "share of a crop that may pass the image edge (objects the edge cuts); 0: whole objects only");
     r.add("train.object_size_cm", &object_size_cm,
           "the object's size (train.shape) for the ground prior; 0: estimated from the head poses in manifest.jsonl");
+    r.add("train.marker_share", &marker_share,
+          "robots: their team marker's width over their own (the simulator's: 0.55), written to the manifest; above 0, "
+          "the detector also looks for a robot under each marker in view (marker_windows.hpp); 0: not");
     r.add("train.seed", &seed, "seed of feature sampling and negative mining");
     r.add("train.threads", &threads, "threads");
     intrinsics.register_all(r, "camera.");
@@ -229,6 +233,7 @@ int main(int argc, char** argv) {
     }
     if (dataset.empty() || cls.empty() || out.empty()) throw std::invalid_argument("--dataset, --class and --out are required");
     if (ts.outside < 0 || ts.outside > 0.9) throw std::invalid_argument("train.outside must be within 0..0.9");
+    if (!(ts.marker_share >= 0 && ts.marker_share <= 1)) throw std::invalid_argument("train.marker_share must be within 0..1");
     const auto t0 = std::chrono::steady_clock::now();
     train::GatherOptions g;
     g.voc_names = ts.voc_names.empty() ? std::vector<std::string>{cls} : settings::split_list(ts.voc_names);
@@ -325,7 +330,7 @@ int main(int argc, char** argv) {
     std::ofstream m(fs::path(out) / "manifest.yaml");
     m << "# percept-train " << kVersion << "\nclass: " << cls << "\nvoc_names: [";
     for (std::size_t i = 0; i < g.voc_names.size(); ++i) m << (i ? ", " : "") << g.voc_names[i];
-    m << "]\nmargin: " << ts.margin << "\nobject_size_cm: " << size_cm << "\nsize_spread: " << spread << "\noutside: " << ts.outside << "\nchannel: " << ts.channel << "\nshape: " << ts.shape << "\nrefine: " << ts.refine << "\none_per_team: " << (ts.one_per_team ? "true" : "false") << "\nteams: [";
+    m << "]\nmargin: " << ts.margin << "\nobject_size_cm: " << size_cm << "\nsize_spread: " << spread << "\noutside: " << ts.outside << "\nchannel: " << ts.channel << "\nshape: " << ts.shape << "\nrefine: " << ts.refine << "\none_per_team: " << (ts.one_per_team ? "true" : "false") << "\nmarker_share: " << ts.marker_share << "\nteams: [";
     bool first = true;
     for (const auto& t : teams) {
       m << (first ? "" : ", ") << t;

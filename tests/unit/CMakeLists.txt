@@ -26,6 +26,7 @@ add_executable(percept_unit_tests
   area_resize_test.cpp
   colour_planes_test.cpp
   edge_regions_test.cpp
+  marker_windows_test.cpp
   detector_test.cpp
   detect_settings_test.cpp)
 target_link_libraries(percept_unit_tests PRIVATE

@@ -196,16 +196,19 @@ TEST(RefineColour, AWindowWithoutAStrongColourIsDropped) {
 }
 
 // The manifest keys of this file's features: read, defaulted, refused.
-TEST(ModelManifest, RefinementOnePerTeamAndSizeSpreadAreReadOrRefusedByName) {
+TEST(ModelManifest, RefinementOnePerTeamSizeSpreadAndMarkerShareAreReadOrRefusedByName) {
   const ModelInfo m = parse_model_info("class: goal\nrefine: colour\none_per_team: true\nsize_spread: 0.18\n", "g.yaml");
   EXPECT_EQ(m.refine, Refine::kColour);
   EXPECT_TRUE(m.one_per_team);
   EXPECT_DOUBLE_EQ(m.size_spread, 0.18);
+  EXPECT_DOUBLE_EQ(parse_model_info("class: robot\nmarker_share: 0.55\n", "r.yaml").marker_share, 0.55);
   const ModelInfo d = parse_model_info("class: ball\n", "b.yaml");
   EXPECT_EQ(d.refine, Refine::kNone);
   EXPECT_FALSE(d.one_per_team);
   EXPECT_DOUBLE_EQ(d.size_spread, 0);
-  for (const char* bad : {"class: goal\nrefine: sharpen\n", "class: goal\none_per_team: maybe\n", "class: goal\nsize_spread: 3\n"}) {
+  EXPECT_DOUBLE_EQ(d.marker_share, 0);
+  for (const char* bad : {"class: goal\nrefine: sharpen\n", "class: goal\none_per_team: maybe\n", "class: goal\nsize_spread: 3\n",
+                          "class: robot\nmarker_share: 1.5\n", "class: robot\nmarker_share: wide\n"}) {
     try {
       parse_model_info(bad, "bad.yaml");
       ADD_FAILURE() << bad;

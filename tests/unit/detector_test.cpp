@@ -304,5 +304,36 @@ TEST(Detector, ARobotHalfHiddenIsFoundWholeNotByAWindowOnItsPart) {
   EXPECT_EQ(found.size(), 2u);
 }
 
+// A blue robot half hidden beside and behind others (second held-out set,
+// seed 991, image 584, 780 lux: 101x99 px, 0.53 of it in view): no cascade
+// window of its own, but its marker shows; the window under it
+// (marker_windows, ModelInfo::marker_share) finds it, with its team.
+TEST(Detector, ARobotHalfHiddenIsFoundUnderItsMarker) {
+  const Detector with = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  ASSERT_GT(with.models()[0].info.marker_share, 0) << "the shipped robot model looks under markers";
+  ClassModel m = with.models()[0];
+  m.info.marker_share = 0;
+  Detector without;
+  without.add(std::move(m));
+  const DatasetImage d = dataset_image(991, 584, 780);
+  const auto hidden = std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) {
+    return o.kind == sim::Kind::kTeammate && o.box == cv::Rect(331, 65, 101, 99);
+  });
+  ASSERT_NE(hidden, d.frame.objects.end());
+  ASSERT_GE(hidden->visible_fraction, 0.5);
+  const auto found_on = [&](const std::vector<Detection>& dets) {
+    return std::find_if(dets.begin(), dets.end(), [&](const Detection& x) { return eval::iou(x.box, hidden->box) >= 0.5; });
+  };
+  const auto alone = without.detect(d.frame.image, DetectOptions{}, &d.pose);
+  EXPECT_EQ(found_on(alone), alone.end()) << "without the markers' windows";
+  std::vector<ModelStats> stats;
+  const auto found = with.detect(d.frame.image, DetectOptions{}, &d.pose, &stats);
+  const auto it = found_on(found);
+  ASSERT_NE(it, found.end());
+  EXPECT_EQ(it->team, "blue");
+  ASSERT_EQ(stats.size(), 1u);
+  EXPECT_GE(stats[0].marker_candidates, 1);
+}
+
 }  // namespace
 }  // namespace percept::vision

@@ -14,6 +14,7 @@
 
 #include "vision/detector/edge_regions.hpp"
 #include "vision/detector/ground_prior.hpp"
+#include "vision/detector/marker_windows.hpp"
 #include "vision/haar/area_resize.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 #include "vision/haar/cascade_xml.hpp"
@@ -51,14 +52,15 @@ ModelInfo parse_model_info(const std::string& yaml, const std::string& path) {
     if (y["refine"]) m.refine = parse_refine(y["refine"].as<std::string>());
     if (y["one_per_team"]) m.one_per_team = y["one_per_team"].as<bool>();
     if (y["teams"]) m.teams = y["teams"].as<std::vector<std::string>>();
+    if (y["marker_share"]) m.marker_share = y["marker_share"].as<double>();
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": not a model manifest (" + e.what() + ")");
   }
   const auto within = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
   if (!within(m.margin, 0, 2) || !within(m.object_size_cm, 0, 1000) || !within(m.outside, 0, 0.9) ||
-      !within(m.size_spread, 0, 1) || m.cls.empty()) {
-    throw std::runtime_error(path + ": margin (0..2), object_size_cm (0..1000), outside (0..0.9) or size_spread "
-                             "(0..1) out of range, or no class");
+      !within(m.size_spread, 0, 1) || !within(m.marker_share, 0, 1) || m.cls.empty()) {
+    throw std::runtime_error(path + ": margin (0..2), object_size_cm (0..1000), outside (0..0.9), size_spread "
+                             "(0..1) or marker_share (0..1) out of range, or no class");
   }
   return m;
 }
@@ -83,8 +85,9 @@ Detector Detector::load(const std::string& dir, const std::vector<std::string>& 
 
 namespace {
 
-// Non-maximum suppression: whole objects before parts (`part`, see
-// short_for_its_row), then best score first, dropping any window that
+// Non-maximum suppression: whole objects before parts (`part`: see
+// short_for_its_row; and robots' boxes guessed from their marker, which a
+// window found on the robot beats), then best score first, dropping any window that
 // overlaps a kept one by IoU > 0.3, or that lies mostly (60 %) inside it or
 // it inside this one, unless this one has more `support` (windows grouped)
 // than it: a window of two on the part of a robot behind that shows beside
@@ -109,10 +112,11 @@ std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, c
   return kept;
 }
 
-// Objects cut by the image's edge (edge_regions.hpp): each region's window
-// not already under a cascade candidate (the first `decisions.size()` of
-// `groups`, each with the SVM stage's decision) joins the candidates, seen
-// by one window. For balls and goals, whose region at the edge is one
+// Objects cut by the image's edge (edge_regions.hpp), and robots under
+// their markers (marker_windows.hpp): each window not already under a
+// cascade candidate (the first `decisions.size()` of `groups`, each with
+// the SVM stage's decision) joins the candidates, seen by one window
+// (counted in `added`). For balls and goals, whose region at the edge is one
 // object, only candidates the SVM stage took count: a goal at the image's
 // left edge, all of whose three windows the goal SVM rejected, is found
 // by its region (second held-out set, 780 lux: 94.1 -> 100 %), and a ball
@@ -122,7 +126,7 @@ std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, c
 // cascade candidate counts (else, on the second set, two false alarms
 // more and no robot found more).
 void add_edge_regions(const ClassModel& m, const std::vector<cv::Rect>& windows, const std::vector<double>& decisions,
-                      std::vector<cv::Rect>& groups, std::vector<int>& counts, ModelStats& stats) {
+                      std::vector<cv::Rect>& groups, std::vector<int>& counts, long& added) {
   const bool any_covers = m.info.refine == Refine::kDarkBlob;
   for (const cv::Rect& window : windows) {
     const cv::Rect box = object_box(window, m.info.margin);
@@ -136,7 +140,7 @@ void add_edge_regions(const ClassModel& m, const std::vector<cv::Rect>& windows,
     if (covered) continue;
     groups.push_back(window);
     counts.push_back(1);
-    ++stats.edge_candidates;
+    ++added;
   }
 }
 
@@ -349,23 +353,30 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     if (o.edge_regions && o.svm_stage) {
       decide();
       add_edge_regions(m, edge_candidates(m.info.refine, channel, channels, m.cascade.window, m.info.margin), decisions,
-                       groups, counts, ms);
+                       groups, counts, ms.edge_candidates);
+      if (m.info.marker_share > 0) {  // after the edge regions: `guessed` below counts on it
+        add_edge_regions(m, marker_windows(channels.get(Channel::kCb), channels.get(Channel::kGrey), m.info.marker_share,
+                                           prior.get(), m.cascade.window, m.info.margin),
+                         decisions, groups, counts, ms.marker_candidates);
+      }
     }
     decide();
     std::vector<cv::Rect> kept;
     std::vector<double> scores;
     std::vector<int> support;
+    std::vector<bool> guessed;  // a box from a marker's size, not from a window found on the robot
     for (std::size_t g = 0; g < groups.size(); ++g) {
       if (decisions[g] > 0) {
         kept.push_back(groups[g]);
         scores.push_back(decisions[g]);
         support.push_back(counts[g]);
+        guessed.push_back(g >= groups.size() - static_cast<std::size_t>(ms.marker_candidates));
       }
     }
     const auto t2 = std::chrono::steady_clock::now();
     ms.cascade_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
     ms.svm_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
-    ms.cascade_accepted = static_cast<long>(groups.size()) - ms.edge_candidates;
+    ms.cascade_accepted = static_cast<long>(groups.size()) - ms.edge_candidates - ms.marker_candidates;
     ms.svm_rejected = static_cast<long>(groups.size() - kept.size());
     // Each candidate's box (refined_box; nullopt: a false alarm). With the
     // ground prior, blob refinements tell parts from whole objects before
@@ -374,10 +385,10 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     // only the suppression's survivors are refined.
     const bool parts_first = prior && m.info.refine != Refine::kColour;
     std::vector<std::optional<cv::Rect>> boxes(kept.size());
-    std::vector<bool> part(kept.size(), false);
+    std::vector<bool> part = guessed;
     for (std::size_t i = 0; parts_first && i < kept.size(); ++i) {
       boxes[i] = refined_box(m, kept[i], image, channel, channels);
-      part[i] = boxes[i] && short_for_its_row(*prior, *boxes[i], image);
+      part[i] = part[i] || (boxes[i] && short_for_its_row(*prior, *boxes[i], image));
     }
     const std::size_t first = out.size();
     std::vector<cv::Rect> team_windows;  // per detection from `first`

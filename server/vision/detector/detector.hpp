@@ -53,6 +53,9 @@ struct ModelInfo {
   // colour): its detections, parts of it between occluding robots, are
   // one detection, their union.
   bool one_per_team = false;
+  // Robots: their team marker's width over their own (the simulator's 0.55);
+  // above 0, each marker in view gives a candidate window (marker_windows.hpp).
+  double marker_share = 0;
 };
 
 struct ClassModel {
@@ -76,6 +79,7 @@ struct ModelStats {
   long cascade_accepted = 0;  // groups of overlapping accepted windows
   long svm_rejected = 0;      // of those groups and the edge candidates
   long edge_candidates = 0;   // regions at the image's edge added (DetectOptions::edge_regions)
+  long marker_candidates = 0; // windows under robots' markers added (ModelInfo::marker_share), likewise
   double cascade_ms = 0, svm_ms = 0;
   // Of cascade_ms: building the ground prior (0 when cached) and
   // converting the frame to the model's channel (0 when another model did).

@@ -1,0 +1,93 @@
+#include "vision/detector/marker_windows.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vision/haar/area_resize.hpp"
+#include "vision/haar/cascade_trainer.hpp"
+
+namespace percept::vision {
+namespace {
+
+constexpr int kFactor = 2;      // image px per plane px read
+constexpr int kMinChroma = 30;  // off neutral, as the goals' colour regions
+constexpr int kMinArea = 3;     // plane px: a marker 12 image px in view or more
+
+}  // namespace
+
+std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
+  CV_Assert(cb.type() == CV_8UC1 && grey.type() == CV_8UC1 && grey.size() == cb.size());
+  const cv::Size small(cb.cols / kFactor, cb.rows / kFactor);
+  if (small.width < 2 || small.height < 2) return {};
+  thread_local cv::Mat c, g, off, mask, region, around;
+  area_resize(cb, c, small);
+  bool have_grey = false;  // made on first use: most frames hold no marker candidate
+  cv::absdiff(c, cv::Scalar::all(128), off);
+  cv::threshold(off, mask, kMinChroma - 1, 255, cv::THRESH_BINARY);
+  // Each region flood-filled from its first pixel with a label of its own
+  // (1..254): a frame has a few colourful regions, and finding and filling
+  // them costs a fraction of labelling the whole plane
+  // (cv::connectedComponentsWithStats: 0.4 ms).
+  std::vector<cv::Rect> out;
+  int label = 0;
+  for (int y = 0; y < small.height && label < 254; ++y) {
+    const std::uint8_t* row = mask.ptr<std::uint8_t>(y);
+    for (int x = 0; label < 254; ++x) {
+      const void* next = std::memchr(row + x, 255, static_cast<std::size_t>(small.width - x));
+      if (next == nullptr) break;
+      x = static_cast<int>(static_cast<const std::uint8_t*>(next) - row);
+      cv::Rect b;
+      const int area = cv::floodFill(mask, {x, y}, ++label, &b, 0, 0, 8);
+      if (area < kMinArea || b.width < b.height) continue;
+      // One cut by the image's edge is of no known width.
+      if (b.x == 0 || b.y == 0 || b.br().x == small.width || b.br().y == small.height) continue;
+      if (!have_grey) area_resize(grey, g, small);
+      have_grey = true;
+      const cv::Rect near = cv::Rect(b.x - 2, b.y - 2, b.width + 4, b.height + 4) & cv::Rect({0, 0}, small);
+      cv::compare(mask(near), label, region, cv::CMP_EQ);
+      cv::dilate(region, around, cv::Mat(), {-1, -1}, 2, cv::BORDER_CONSTANT, cv::Scalar(0));
+      around &= ~region;
+      if (cv::countNonZero(around) == 0 || cv::mean(g(near), around)[0] >= kMaxFaceGrey ||
+          cv::mean(off(near), around)[0] >= kMaxFaceChroma) {
+        continue;
+      }
+      out.emplace_back(b.x * kFactor, b.y * kFactor, b.width * kFactor, b.height * kFactor);
+    }
+  }
+  return out;
+}
+
+std::vector<cv::Rect> marker_windows(const cv::Mat& cb, const cv::Mat& grey, double share, const GroundPrior* prior,
+                                     cv::Size window, double margin) {
+  std::vector<cv::Rect> out;
+  if (share <= 0) return out;
+  const double aspect = static_cast<double>(window.width) / window.height;
+  for (const cv::Rect& m : marker_regions(cb, grey)) {
+    const double width = m.width / share, face = m.height / share;
+    const double cx = m.x + m.width / 2.0, top = m.y + m.height / 2.0 - face / 2;
+    double bottom = top + width;
+    if (prior) {
+      // Box heights grow down the image slower than the rows do: the first
+      // row at which the box reaches a standing robot's height.
+      for (int row = static_cast<int>(std::ceil(top)) + 1; row < 2 * grey.rows; ++row) {
+        const auto range = prior->height_range(row);
+        if (range && row - top >= (range->first + range->second) / 2) {
+          bottom = row;
+          break;
+        }
+      }
+    }
+    const cv::Rect box(cv::Point(static_cast<int>(std::lround(cx - width / 2)), static_cast<int>(std::lround(top))),
+                       cv::Point(static_cast<int>(std::lround(cx + width / 2)), static_cast<int>(std::lround(bottom))));
+    if (box.width < 4 || box.height < 4) continue;
+    if (const auto w = object_crop(box, {box.x + box.width / 2, box.y + box.height / 2}, margin, grey.size(), 1.0, aspect)) {
+      out.push_back(*w);
+    }
+  }
+  return out;
+}
+
+}  // namespace percept::vision

@@ -1,0 +1,45 @@
+#pragma once
+// Candidates from robots' team markers. A robot half hidden behind another,
+// or beside one so that their dark bodies join, often has no cascade window
+// of its own (its body is not a whole robot's shape) nor a region at the
+// image's edge (the joined bodies make one region); but its marker, a
+// coloured ellipse on its top face, shows on its own (on the second
+// held-out set, 9 of the 17 robots missed had one in view). The robot's
+// box follows from the marker: its top face is the marker grown by the
+// robot's diameter over the marker's (ModelInfo::marker_share), and its
+// bottom lies where a robot standing there is as tall as the box (the
+// ground prior). The windows go to the robot model's SVM stage as they
+// are: trained on them too, it kept 99 % of its held-out robots only at a
+// lower threshold, and false alarms doubled on the second held-out set.
+// Their box is a guess from the marker's size, so non-maximum suppression
+// puts them after the windows found on robots (Detector::detect).
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vision/detector/ground_prior.hpp"
+
+namespace percept::vision {
+
+// The markers' boxes, in image pixels: regions of `cb` (the frame's Cb
+// plane) at least 30 off neutral (a yellow or blue marker), wider than
+// tall (a disc seen from above), not cut by the image's edge (of no known
+// width then), with the grey just round them (a ring two pixels wide,
+// `grey` the frame's grey plane) under kMaxFaceGrey and within
+// kMaxFaceChroma of neutral in Cb: a robot's top face (grey 80-95 round
+// the markers of robots seen far) or body, not a wall (lighter) or the
+// carpet (Cb 23 off). Read at half the size.
+constexpr double kMaxFaceGrey = 100;
+constexpr double kMaxFaceChroma = 12;
+std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey);
+
+// The window (of a cascade of window `window` and crop margin `margin`)
+// of the robot under each marker: its top face is the marker grown by
+// 1 / `share` about its centre, its bottom the first row below where the
+// box is as tall as `prior` says a robot standing there is (a box as tall
+// as wide without a prior). None when `share` is 0.
+std::vector<cv::Rect> marker_windows(const cv::Mat& cb, const cv::Mat& grey, double share, const GroundPrior* prior,
+                                     cv::Size window, double margin);
+
+}  // namespace percept::vision

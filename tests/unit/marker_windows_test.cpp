@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "render/renderer.hpp"
+#include "vision/detector/ground_prior.hpp"
+#include "vision/detector/marker_windows.hpp"
+#include "vision/haar/cascade_trainer.hpp"
+
+namespace percept::vision {
+namespace {
+
+// A Cb plane at neutral and a grey plane of the carpet's brightness, with
+// a robot's top face (grey 85, neutral) holding a yellow marker (Cb 70,
+// an ellipse twice as wide as tall) at `centre`.
+struct Planes {
+  cv::Mat cb = cv::Mat(480, 640, CV_8UC1, cv::Scalar(128));
+  cv::Mat grey = cv::Mat(480, 640, CV_8UC1, cv::Scalar(115));
+  void robot_top(cv::Point centre, cv::Size marker_half) {
+    const cv::Size face(marker_half.width * 2, marker_half.height * 2);
+    cv::ellipse(grey, centre, face, 0, 0, 360, cv::Scalar(85), cv::FILLED);
+    cv::ellipse(cb, centre, marker_half, 0, 0, 360, cv::Scalar(70), cv::FILLED);
+  }
+};
+
+TEST(MarkerWindows, FindsAMarkerOnARobotsTopFaceOnly) {
+  Planes p;
+  p.robot_top({200, 150}, {20, 8});
+  const auto found = marker_regions(p.cb, p.grey);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(found[0].x, 180, 2);
+  EXPECT_NEAR(found[0].width, 41, 3);
+  EXPECT_NEAR(found[0].height, 17, 3);
+
+  Planes carpet;  // the same colour on the carpet (Cb 23 off neutral round it): a ball, a goal's part
+  carpet.cb.setTo(105);
+  cv::ellipse(carpet.cb, {200, 150}, {20, 8}, 0, 0, 360, cv::Scalar(70), cv::FILLED);
+  EXPECT_TRUE(marker_regions(carpet.cb, carpet.grey).empty());
+
+  Planes wall;  // before a light wall
+  wall.grey.setTo(170);
+  cv::ellipse(wall.cb, {200, 150}, {20, 8}, 0, 0, 360, cv::Scalar(70), cv::FILLED);
+  EXPECT_TRUE(marker_regions(wall.cb, wall.grey).empty());
+
+  Planes tall;  // taller than wide: a goal's post, not a disc seen from above
+  tall.robot_top({200, 150}, {8, 20});
+  EXPECT_TRUE(marker_regions(tall.cb, tall.grey).empty());
+
+  Planes cut;  // cut by the image's left edge: of no known width
+  cut.robot_top({10, 150}, {20, 8});
+  EXPECT_TRUE(marker_regions(cut.cb, cut.grey).empty());
+}
+
+TEST(MarkerWindows, TheRobotsBoxIsTheMarkerGrownByItsShareAndStandsOnTheFloor) {
+  Planes p;
+  p.robot_top({320, 200}, {22, 6});
+  const double share = 0.55, margin = 0.15;
+  const cv::Size window(20, 20);
+  EXPECT_TRUE(marker_windows(p.cb, p.grey, 0, nullptr, window, margin).empty()) << "share 0: none";
+
+  // No prior: as tall as wide.
+  const auto square = marker_windows(p.cb, p.grey, share, nullptr, window, margin);
+  ASSERT_EQ(square.size(), 1u);
+  const cv::Rect box = object_box(square[0], margin);
+  EXPECT_NEAR(box.width, 45 / share, 4);
+  EXPECT_NEAR(box.x + box.width / 2.0, 320, 2);
+  EXPECT_NEAR(box.height, box.width, 3);
+  EXPECT_NEAR(box.y, 200 - 6.5 / share, 3) << "the face's top: the marker's grown about its centre";
+
+  // With the prior: the box's bottom where a robot standing there is as
+  // tall as the box.
+  const sim::Renderer r({}, {}, sim::FieldSpec{});
+  const GroundPrior prior(r.camera(), r.head().camera_in_robot(0, 30), Profile{Shape::kBox, 15.4});
+  const auto standing = marker_windows(p.cb, p.grey, share, &prior, window, margin);
+  ASSERT_EQ(standing.size(), 1u);
+  const cv::Rect b = object_box(standing[0], margin);
+  const auto range = prior.height_range(b.br().y);
+  ASSERT_TRUE(range);
+  EXPECT_NEAR(b.height, (range->first + range->second) / 2, 0.1 * b.height);
+}
+
+}  // namespace
+}  // namespace percept::vision
