@@ -200,6 +200,22 @@ TEST(Detector, ARobotCutByTheImagesCornerIsFoundByItsDarkRegionAtTheEdge) {
   expect_found_only_from_its_edge_region(detector, d, cut->box);
 }
 
+// A robot so close that it fills the image's height at its right edge
+// (second held-out set, seed 991, image 171, 800 lux: 238x480 px in
+// view): its dark region touches the top and the bottom, so its height
+// says nothing of its width, and it is a candidate though narrower than
+// half its height (dark_edge_regions).
+TEST(Detector, ARobotTallerThanTheImageIsFoundByItsDarkRegionAtTheEdge) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const DatasetImage d = dataset_image(991, 171, 800);
+  const auto close = std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) {
+    return (o.kind == sim::Kind::kOpponent || o.kind == sim::Kind::kTeammate) && o.box.height == 480;
+  });
+  ASSERT_NE(close, d.frame.objects.end());
+  ASSERT_GE(close->visible_fraction, 0.5);
+  expect_found_only_from_its_edge_region(detector, d, close->box);
+}
+
 // A ball cut by the image's right edge (first held-out set, seed 777,
 // image 112: 18x27 px in view, 920 lux): found from its region of Cr at
 // the edge (bright_edge_regions), not without it.

@@ -45,11 +45,13 @@ std::vector<cv::Rect> regions_at_edge(cv::Mat& mask, Keep keep) {
 // pixels) that show at least kMinShown of an object about as wide as tall:
 // one at a side at least that share as wide as tall, one at the top at
 // least that share as tall as wide.
-std::vector<cv::Rect> half_shown_regions(cv::Mat& mask, int min_height_px) {
+std::vector<cv::Rect> half_shown_regions(cv::Mat& mask, int min_height_px, bool taller_than_image) {
   return regions_at_edge(mask, [&](int, const cv::Rect& box, int area) {
     if (box.height * kFactor < min_height_px || area < kMinFill * box.area()) return false;
     const bool side = box.x == 0 || box.br().x == mask.cols;
-    if (side && box.width < kMinShown * box.height) return false;
+    // Cut by the top and the bottom too: taller than the image, of no known height.
+    const bool tall = taller_than_image && box.y == 0 && box.br().y == mask.rows;
+    if (side && !tall && box.width < kMinShown * box.height) return false;
     return !(box.y == 0 && box.height < kMinShown * box.width);
   });
 }
@@ -110,7 +112,7 @@ std::vector<cv::Rect> edge_region_windows(const cv::Mat& chroma, const cv::Mat& 
   return windows_on(edge_regions(chroma, grey, 2 * window.height), chroma.size(), window, margin);
 }
 
-std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb) {
+std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, bool taller_than_image) {
   CV_Assert(grey.type() == CV_8UC1 && cr.type() == CV_8UC1 && cb.type() == CV_8UC1 && cr.size() == grey.size() &&
             cb.size() == grey.size());
   const cv::Size small(grey.cols / kFactor, grey.rows / kFactor);
@@ -127,12 +129,12 @@ std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, 
       pm[x] = pg[x] < kMaxDarkGrey && body_grey(pr[x], pb[x]) ? 255 : 0;
     }
   }
-  return half_shown_regions(mask, kMinDarkHeightPx);
+  return half_shown_regions(mask, kMinDarkHeightPx, taller_than_image);
 }
 
 std::vector<cv::Rect> dark_edge_region_windows(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, cv::Size window,
-                                               double margin) {
-  return windows_on(dark_edge_regions(grey, cr, cb), grey.size(), window, margin);
+                                               double margin, bool taller_than_image) {
+  return windows_on(dark_edge_regions(grey, cr, cb, taller_than_image), grey.size(), window, margin);
 }
 
 std::vector<cv::Rect> bright_edge_regions(const cv::Mat& chroma, int min_height_px) {
@@ -142,7 +144,7 @@ std::vector<cv::Rect> bright_edge_regions(const cv::Mat& chroma, int min_height_
   thread_local cv::Mat plane, mask;
   area_resize(chroma, plane, small);
   cv::threshold(plane, mask, 128 + kMinChroma - 1, 255, cv::THRESH_BINARY);
-  return half_shown_regions(mask, min_height_px);
+  return half_shown_regions(mask, min_height_px, false);
 }
 
 std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size window, double margin) {
@@ -150,7 +152,7 @@ std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size
 }
 
 std::vector<cv::Rect> edge_candidates(Refine refine, const cv::Mat& channel, FrameChannels& planes, cv::Size window,
-                                      double margin) {
+                                      double margin, bool taller_than_image) {
   switch (refine) {
     case Refine::kColour:
       return edge_region_windows(channel, planes.get(Channel::kGrey), window, margin);
@@ -158,7 +160,7 @@ std::vector<cv::Rect> edge_candidates(Refine refine, const cv::Mat& channel, Fra
       return bright_edge_region_windows(channel, window, margin);
     case Refine::kDarkBlob:
       return dark_edge_region_windows(planes.get(Channel::kGrey), planes.get(Channel::kCr), planes.get(Channel::kCb), window,
-                                      margin);
+                                      margin, taller_than_image);
     case Refine::kNone:
       break;
   }

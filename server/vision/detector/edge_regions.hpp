@@ -37,13 +37,17 @@ std::vector<cv::Rect> edge_region_windows(const cv::Mat& chroma, const cv::Mat& 
 // repeated pixels): the dark grey regions (a robot's body: grey under 70,
 // |Cr - 128| + |Cb - 128| at most 24) at least 24 px tall that touch the
 // left, top or right edge and show at least half a robot: one at a side
-// at least half as wide as tall, one at the top at least half as tall as
-// wide (less, and under half of it is in view: the datasets' difficult
-// objects, which nobody must find, and where a sliver's box rarely
-// matches). Read at a quarter of the size, as edge_regions.
-std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb);
+// at least half as wide as tall (unless it touches the top and the bottom
+// too and `taller_than_image`: a robot taller than the image, whose height
+// is not its own), one at
+// the top at least half as tall as wide (less, and under half of it is in
+// view: the datasets' difficult objects, which nobody must find, and where
+// a sliver's box rarely matches). Read at a quarter of the size, as
+// edge_regions.
+std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb,
+                                        bool taller_than_image = true);
 std::vector<cv::Rect> dark_edge_region_windows(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, cv::Size window,
-                                               double margin);
+                                               double margin, bool taller_than_image = true);
 
 // Balls cut by the image's edge likewise: the regions of a chroma plane
 // (the ball's Cr) at least 30 above neutral, at least the cascade's window
@@ -56,9 +60,15 @@ std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size
 // `channel` of the frame whose planes are `planes`: colour (goals)
 // edge_region_windows, blob (the ball) bright_edge_region_windows,
 // dark_blob (robots) dark_edge_region_windows, none none. Detector and
-// percept-train (whose SVM stage learns from them) both take them here.
+// percept-train (whose SVM stage learns from them) both take them here;
+// percept-train without the robots taller than the image
+// (`taller_than_image` false): with those among its windows (a few of
+// thousands) the robot SVM, which samples 2000 of them, came out worse
+// (held-out robots found 99.67 -> 99.33 % and 98.91 -> 98.71 %, false
+// alarms on the second set 0.010 -> 0.013 per frame), so the shipped one
+// was trained without them.
 std::vector<cv::Rect> edge_candidates(Refine refine, const cv::Mat& channel, FrameChannels& planes, cv::Size window,
-                                      double margin);
+                                      double margin, bool taller_than_image = true);
 
 // A robot's body is dark grey: within this of neutral in |Cr - 128| +
 // |Cb - 128| (the simulator's bodies are within 6; a blue goal is 50 off).
