@@ -32,6 +32,12 @@ DatasetImage dataset_image(std::uint64_t dataset_seed, std::uint64_t index, doub
   return d;
 }
 
+// The first object of `kind` the frame shows, or nullptr.
+const sim::ObjectTruth* first_of(const sim::RenderedFrame& frame, sim::Kind kind) {
+  const auto it = std::find_if(frame.objects.begin(), frame.objects.end(), [kind](const auto& o) { return o.kind == kind; });
+  return it == frame.objects.end() ? nullptr : &*it;
+}
+
 // `truth` is found (IoU >= 0.5) with the candidates from regions at the
 // image's edge, and not without them.
 void expect_found_only_from_its_edge_region(const Detector& detector, const DatasetImage& d, const cv::Rect& truth) {
@@ -83,9 +89,8 @@ TEST(Detector, AGoalSeenCloseIsFoundByItsRegionAtTheImagesEdge) {
     w.self.tilt_deg = tilt_deg;
     w.ball.pos_cm = {-150, 100};  // behind us
     const auto frame = r.render(w, {}, 1);
-    const auto goal =
-        std::find_if(frame.objects.begin(), frame.objects.end(), [](const auto& o) { return o.kind == sim::Kind::kGoal; });
-    ASSERT_NE(goal, frame.objects.end());
+    const auto* goal = first_of(frame, sim::Kind::kGoal);
+    ASSERT_NE(goal, nullptr);
     const Eigen::Isometry3d pose = r.head().camera_in_robot(w.self.pan_deg, w.self.tilt_deg);
     DetectOptions o;
     const auto found = detector.detect(frame.image, o, &pose);
@@ -104,9 +109,8 @@ TEST(Detector, AGoalSeenCloseIsFoundByItsRegionAtTheImagesEdge) {
 TEST(Detector, AGoalWhoseCascadeWindowsTheSvmRejectsIsFoundByItsRegionAtTheEdge) {
   const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"goal"});
   const DatasetImage d = dataset_image(991, 74, 780);
-  const auto goal =
-      std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) { return o.kind == sim::Kind::kGoal; });
-  ASSERT_NE(goal, d.frame.objects.end());
+  const auto* goal = first_of(d.frame, sim::Kind::kGoal);
+  ASSERT_NE(goal, nullptr);
   ASSERT_EQ(goal->box.x, 0) << "cut by the left edge";
   std::vector<ModelStats> stats;
   DetectOptions o;
@@ -125,9 +129,8 @@ TEST(Detector, AGoalWhoseCascadeWindowsTheSvmRejectsIsFoundByItsRegionAtTheEdge)
 TEST(Detector, AGoalSplitByRobotsInFrontIsFoundWhole) {
   const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"goal"});
   const DatasetImage d = dataset_image(777, 131, 970);
-  const auto goal =
-      std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) { return o.kind == sim::Kind::kGoal; });
-  ASSERT_NE(goal, d.frame.objects.end());
+  const auto* goal = first_of(d.frame, sim::Kind::kGoal);
+  ASSERT_NE(goal, nullptr);
   const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
   ASSERT_EQ(found.size(), 1u);
   EXPECT_EQ(found[0].team, "yellow");
@@ -222,9 +225,8 @@ TEST(Detector, ARobotTallerThanTheImageIsFoundByItsDarkRegionAtTheEdge) {
 TEST(Detector, ABallCutByTheImagesEdgeIsFoundByItsRegionAtTheEdge) {
   const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"ball"});
   const DatasetImage d = dataset_image(777, 112, 920);
-  const auto ball =
-      std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) { return o.kind == sim::Kind::kBall; });
-  ASSERT_NE(ball, d.frame.objects.end());
+  const auto* ball = first_of(d.frame, sim::Kind::kBall);
+  ASSERT_NE(ball, nullptr);
   ASSERT_EQ(ball->box.br().x, 640) << "cut by the right edge";
   ASSERT_GE(ball->visible_fraction, 0.5);
   expect_found_only_from_its_edge_region(detector, d, ball->box);
