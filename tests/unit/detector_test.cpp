@@ -9,6 +9,7 @@
 #include "vision/detector/channel.hpp"
 #include "vision/detector/detector.hpp"
 #include "vision/detector/edge_regions.hpp"
+#include "vision/detector/marker_windows.hpp"
 
 namespace percept::vision {
 namespace {
@@ -351,6 +352,46 @@ TEST(Detector, ARobotHalfHiddenIsFoundUnderItsMarker) {
   EXPECT_EQ(it->team, "blue");
   ASSERT_EQ(stats.size(), 1u);
   EXPECT_GE(stats[0].marker_candidates, 1);
+}
+
+// A robot's marker read alone (TeamClassifier::classify_marker): the
+// marker regions of a rendered blue and a rendered yellow robot give their
+// team.
+TEST(Detector, AMarkerReadAloneGivesItsRobotsTeam) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  ASSERT_TRUE(detector.models()[0].team);
+  const TeamClassifier& team = *detector.models()[0].team;
+  const sim::Renderer r({}, {}, sim::FieldSpec{});
+  for (const auto& [colour, name] : {std::pair{sim::Team::kBlue, "blue"}, std::pair{sim::Team::kYellow, "yellow"}}) {
+    sim::World w;
+    w.self.pose = {-100, 0, 0};
+    w.self.tilt_deg = 30;
+    w.ball.pos_cm = {-150, 100};
+    w.robots.push_back({colour, 1, {-20, 0, 180}, {}});
+    const auto frame = r.render(w, {}, 1);
+    FrameChannels planes(frame.image);
+    const auto markers = marker_regions(planes.get(Channel::kCb), planes.get(Channel::kGrey));
+    ASSERT_EQ(markers.size(), 1u) << name;
+    EXPECT_EQ(team.classify_marker(frame.image(markers[0])), name);
+  }
+}
+
+// A yellow robot before a blue goal's wall, which shows round its top face
+// (first held-out set, seed 777, image 535, 660 lux): read from its window
+// it was blue; its marker, found on it and read alone, says yellow.
+TEST(Detector, ARobotBeforeAGoalOfTheOtherColourIsReadByItsMarker) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const DatasetImage d = dataset_image(777, 535, 660);
+  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+  int yellow = 0;
+  for (const auto& o : d.frame.objects) {
+    if (o.kind != sim::Kind::kTeammate || o.team != sim::Team::kYellow || o.visible_fraction < 0.5) continue;
+    const auto it = std::find_if(found.begin(), found.end(), [&](const Detection& x) { return eval::iou(x.box, o.box) >= 0.5; });
+    ASSERT_NE(it, found.end()) << o.box;
+    EXPECT_EQ(it->team, "yellow") << o.box;
+    ++yellow;
+  }
+  EXPECT_EQ(yellow, 2);
 }
 
 }  // namespace

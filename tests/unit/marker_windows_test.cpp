@@ -56,10 +56,10 @@ TEST(MarkerWindows, TheRobotsBoxIsTheMarkerGrownByItsShareAndStandsOnTheFloor) {
   p.robot_top({320, 200}, {22, 6});
   const double share = 0.55, margin = 0.15;
   const cv::Size window(20, 20);
-  EXPECT_TRUE(marker_windows(p.cb, p.grey, 0, nullptr, window, margin).empty()) << "share 0: none";
+  EXPECT_TRUE(marker_windows(marker_regions(p.cb, p.grey), p.cb.size(), 0, nullptr, window, margin).empty()) << "share 0: none";
 
   // No prior: as tall as wide.
-  const auto square = marker_windows(p.cb, p.grey, share, nullptr, window, margin);
+  const auto square = marker_windows(marker_regions(p.cb, p.grey), p.cb.size(), share, nullptr, window, margin);
   ASSERT_EQ(square.size(), 1u);
   const cv::Rect box = object_box(square[0], margin);
   EXPECT_NEAR(box.width, 45 / share, 4);
@@ -71,7 +71,7 @@ TEST(MarkerWindows, TheRobotsBoxIsTheMarkerGrownByItsShareAndStandsOnTheFloor) {
   // tall as the box.
   const sim::Renderer r({}, {}, sim::FieldSpec{});
   const GroundPrior prior(r.camera(), r.head().camera_in_robot(0, 30), Profile{Shape::kBox, 15.4});
-  const auto standing = marker_windows(p.cb, p.grey, share, &prior, window, margin);
+  const auto standing = marker_windows(marker_regions(p.cb, p.grey), p.cb.size(), share, &prior, window, margin);
   ASSERT_EQ(standing.size(), 1u);
   const cv::Rect b = object_box(standing[0], margin);
   const auto range = prior.height_range(b.br().y);

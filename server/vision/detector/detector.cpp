@@ -144,9 +144,6 @@ void add_edge_regions(const ClassModel& m, const std::vector<cv::Rect>& windows,
   }
 }
 
-// A body's dark grey: what stands where a robot in front is, without its
-// marker's colour (read_teams).
-constexpr int kBodyGrey = 40;
 
 // `box` (inside `image`), run on to `window`'s sides where it touches the
 // image's edge: a window past the edge repeats the edge's pixels
@@ -174,17 +171,52 @@ cv::Rect team_window(const ClassModel& m, const cv::Rect& window, const cv::Rect
   return object_crop(box, {box.x + box.width / 2, box.y + box.height / 2}, m.info.margin, image, 1.0, aspect).value_or(window);
 }
 
-// Each detection's team, from its window (`windows[i]` for detection
+// The marker (of `markers`, marker_regions) on detection i's robot: of
+// the markers whose centre lies in the upper half of its box, not in the
+// box of a robot in front (lower in the image), within kMarkerCentre of the
+// box's width from its middle and whose width, grown by 1 / `share`, is
+// within kMarkerFit of the box's, the lowest (a marker of a robot behind,
+// showing over this one's top face, is higher). nullopt: none.
+constexpr double kMarkerFit = 0.4, kMarkerCentre = 0.2;
+std::optional<cv::Rect> own_marker(const std::vector<Detection>& dets, std::size_t i, std::size_t first,
+                                   const std::vector<cv::Rect>& markers, double share) {
+  if (share <= 0) return std::nullopt;
+  const cv::Rect& box = dets[i].box;
+  std::optional<cv::Rect> best;
+  for (const cv::Rect& m : markers) {
+    const cv::Point c(m.x + m.width / 2, m.y + m.height / 2);
+    if (!box.contains(c) || c.y > box.y + box.height / 2) continue;
+    if (std::abs(m.x + m.width / 2.0 - (box.x + box.width / 2.0)) > kMarkerCentre * box.width) continue;
+    if (std::abs(m.width / share - box.width) > kMarkerFit * box.width) continue;
+    bool hidden = false;
+    for (std::size_t k = first; k < dets.size(); ++k) {
+      hidden = hidden || (k != i && dets[k].box.br().y > box.br().y && dets[k].box.contains(c));
+    }
+    if (!hidden && (!best || m.br().y > best->br().y)) best = m;
+  }
+  return best;
+}
+
+// Each detection's team: from its marker where one is found on it
+// (own_marker, read alone: a goal of the other colour behind the robot,
+// round its top face, or a robot behind in one box with it, had been read
+// from its window; first held-out set, 660 lux: 98.59 -> 100 % of robots
+// with the right team), else from its window (`windows[i]` for detection
 // first + i). For robots (the colour of their marker), a robot in front
 // of this one (lower in the image: nearer, on the floor) may show its own
 // marker inside this one's window, over the columns of its body: its box
-// is painted over in kBodyGrey before the window is read.
+// is painted over in TeamClassifier::kBodyGrey before the window is read.
 void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vector<cv::Rect>& windows,
-                std::vector<Detection>& dets, std::size_t first) {
+                std::vector<Detection>& dets, std::size_t first, const std::vector<cv::Rect>& marker_boxes, double share) {
   const cv::Size reader(TeamClassifier::kReaderPx, TeamClassifier::kReaderPx);
   const cv::Rect image({0, 0}, bgr.size());
   for (std::size_t i = first; i < dets.size(); ++i) {
     const cv::Rect& w = windows[i - first];
+    const auto marker = team.kind() == TeamFeatures::kMarker ? own_marker(dets, i, first, marker_boxes, share) : std::nullopt;
+    if (marker) {
+      dets[i].team = team.classify_marker(bgr(*marker & image));
+      continue;
+    }
     cv::Mat pixels = shrunk_window(bgr, w, reader);
     bool painted = false;
     const bool markers = team.kind() == TeamFeatures::kMarker;
@@ -197,7 +229,7 @@ void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vecto
       const cv::Rect in_window(cv::Point(static_cast<int>((hides.x - w.x) * sx), static_cast<int>((hides.y - w.y) * sy)),
                                cv::Point(static_cast<int>(std::ceil((hides.br().x - w.x) * sx)),
                                          static_cast<int>(std::ceil((hides.br().y - w.y) * sy))));
-      pixels(in_window & cv::Rect({0, 0}, pixels.size())).setTo(cv::Scalar::all(kBodyGrey));
+      pixels(in_window & cv::Rect({0, 0}, pixels.size())).setTo(cv::Scalar::all(TeamClassifier::kBodyGrey));
     }
     dets[i].team = team.classify(pixels);
   }
@@ -343,6 +375,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     // and one look at their consensus costs a tenth of looking at each.
     std::vector<int> counts;
     std::vector<cv::Rect> groups = group_windows(windows, std::max(1, o.scan.min_neighbors), &counts);
+    std::vector<cv::Rect> marker_boxes;  // robots' markers in view (marker_windows.hpp)
     std::vector<double> decisions;  // per group, from the SVM stage
     const auto decide = [&] {       // the groups from decisions.size() on
       for (std::size_t g = decisions.size(); g < groups.size(); ++g) {
@@ -355,8 +388,9 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       add_edge_regions(m, edge_candidates(m.info.refine, channel, channels, m.cascade.window, m.info.margin), decisions,
                        groups, counts, ms.edge_candidates);
       if (m.info.marker_share > 0) {  // after the edge regions: `guessed` below counts on it
-        add_edge_regions(m, marker_windows(channels.get(Channel::kCb), channels.get(Channel::kGrey), m.info.marker_share,
-                                           prior.get(), m.cascade.window, m.info.margin),
+        marker_boxes = marker_regions(channels.get(Channel::kCb), channels.get(Channel::kGrey));
+        add_edge_regions(m, marker_windows(marker_boxes, bgr.size(), m.info.marker_share, prior.get(), m.cascade.window,
+                                           m.info.margin),
                          decisions, groups, counts, ms.marker_candidates);
       }
     }
@@ -409,7 +443,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       out.push_back(d);
       team_windows.push_back(team_window(m, kept[i], d.box, bgr.size()));
     }
-    if (m.team) read_teams(*m.team, bgr, team_windows, out, first);
+    if (m.team) read_teams(*m.team, bgr, team_windows, out, first, marker_boxes, m.info.marker_share);
     if (m.info.one_per_team) merge_per_team(out, first);
     ms.post_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t2).count();
     if (stats) stats->push_back(std::move(ms));

@@ -60,19 +60,19 @@ std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
   return out;
 }
 
-std::vector<cv::Rect> marker_windows(const cv::Mat& cb, const cv::Mat& grey, double share, const GroundPrior* prior,
-                                     cv::Size window, double margin) {
+std::vector<cv::Rect> marker_windows(const std::vector<cv::Rect>& markers, cv::Size image, double share,
+                                     const GroundPrior* prior, cv::Size window, double margin) {
   std::vector<cv::Rect> out;
   if (share <= 0) return out;
   const double aspect = static_cast<double>(window.width) / window.height;
-  for (const cv::Rect& m : marker_regions(cb, grey)) {
+  for (const cv::Rect& m : markers) {
     const double width = m.width / share, face = m.height / share;
     const double cx = m.x + m.width / 2.0, top = m.y + m.height / 2.0 - face / 2;
     double bottom = top + width;
     if (prior) {
       // Box heights grow down the image slower than the rows do: the first
       // row at which the box reaches a standing robot's height.
-      for (int row = static_cast<int>(std::ceil(top)) + 1; row < 2 * grey.rows; ++row) {
+      for (int row = static_cast<int>(std::ceil(top)) + 1; row < 2 * image.height; ++row) {
         const auto range = prior->height_range(row);
         if (range && row - top >= (range->first + range->second) / 2) {
           bottom = row;
@@ -83,7 +83,7 @@ std::vector<cv::Rect> marker_windows(const cv::Mat& cb, const cv::Mat& grey, dou
     const cv::Rect box(cv::Point(static_cast<int>(std::lround(cx - width / 2)), static_cast<int>(std::lround(top))),
                        cv::Point(static_cast<int>(std::lround(cx + width / 2)), static_cast<int>(std::lround(bottom))));
     if (box.width < 4 || box.height < 4) continue;
-    if (const auto w = object_crop(box, {box.x + box.width / 2, box.y + box.height / 2}, margin, grey.size(), 1.0, aspect)) {
+    if (const auto w = object_crop(box, {box.x + box.width / 2, box.y + box.height / 2}, margin, image, 1.0, aspect)) {
       out.push_back(*w);
     }
   }

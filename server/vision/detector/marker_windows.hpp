@@ -34,12 +34,13 @@ constexpr double kMaxFaceGrey = 100;
 constexpr double kMaxFaceChroma = 12;
 std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey);
 
-// The window (of a cascade of window `window` and crop margin `margin`)
-// of the robot under each marker: its top face is the marker grown by
+// The window (of a cascade of window `window` and crop margin `margin`,
+// in an image of size `image`) of the robot under each of `markers`
+// (marker_regions): its top face is the marker grown by
 // 1 / `share` about its centre, its bottom the first row below where the
 // box is as tall as `prior` says a robot standing there is (a box as tall
 // as wide without a prior). None when `share` is 0.
-std::vector<cv::Rect> marker_windows(const cv::Mat& cb, const cv::Mat& grey, double share, const GroundPrior* prior,
-                                     cv::Size window, double margin);
+std::vector<cv::Rect> marker_windows(const std::vector<cv::Rect>& markers, cv::Size image, double share,
+                                     const GroundPrior* prior, cv::Size window, double margin);
 
 }  // namespace percept::vision

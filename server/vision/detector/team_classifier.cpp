@@ -111,6 +111,17 @@ std::string TeamClassifier::classify(const cv::Mat& bgr) const {
   return k >= 0 && k < static_cast<int>(names_.size()) ? names_[static_cast<std::size_t>(k)] : std::string();  // "": no marker
 }
 
+std::string TeamClassifier::classify_marker(const cv::Mat& marker) const {
+  // The marker in the top face's rows (as features() reads them) over the
+  // middle half of the box's width, on a body filling the window.
+  constexpr int kSide = 40;
+  cv::Mat window(kSide, kSide, CV_8UC3, cv::Scalar::all(kBodyGrey));
+  const cv::Rect box = object_box({0, 0, kSide, kSide}, margin_);
+  const cv::Rect at(box.x + box.width / 4, box.y + 2, box.width / 2, std::max(2, box.height / 5));
+  if (!marker.empty()) cv::resize(marker, window(at), at.size(), 0, 0, cv::INTER_AREA);
+  return classify(window);
+}
+
 void TeamClassifier::save(const std::string& path) const {
   if (!trained()) throw std::logic_error("TeamClassifier::save before training");
   cv::FileStorage fs(path, cv::FileStorage::WRITE);

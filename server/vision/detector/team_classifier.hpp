@@ -29,6 +29,14 @@ class TeamClassifier {
   void train(const std::vector<cv::Mat>& windows, const std::vector<std::string>& teams);
   // The team, or "" when the classifier sees no marker.
   std::string classify(const cv::Mat& bgr_window) const;
+  // The team of a marker seen on its own (`marker`: the pixels of its box),
+  // read as it would be on a dark body that fills the window (kMarker
+  // classifiers): what is round it in the image, a goal behind or another
+  // robot, has no say.
+  std::string classify_marker(const cv::Mat& marker) const;
+  // A robot's body: dark and grey. What features() reads as body and
+  // not as colour (a window painted with it shows no marker).
+  static constexpr int kBodyGrey = 40;
   const std::vector<std::string>& teams() const { return names_; }
   bool answers_unknown() const { return unknown_; }
   bool trained() const { return svm_ && svm_->isTrained(); }
