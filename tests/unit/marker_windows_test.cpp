@@ -46,6 +46,17 @@ TEST(MarkerWindows, FindsAMarkerOnARobotsTopFaceOnly) {
   tall.robot_top({200, 150}, {8, 20});
   EXPECT_TRUE(marker_regions(tall.cb, tall.grey).empty());
 
+  Planes beside;  // a blue marker touching a yellow goal's post behind the robot (light, Cb far below neutral)
+  const cv::Rect post(219, 110, 10, 90);
+  cv::ellipse(beside.grey, {200, 150}, {40, 16}, 0, 0, 360, cv::Scalar(85), cv::FILLED);
+  beside.grey(post).setTo(170);
+  beside.cb(post).setTo(70);
+  cv::ellipse(beside.cb, {200, 150}, {20, 8}, 0, 0, 360, cv::Scalar(190), cv::FILLED);
+  const auto blue = marker_regions(beside.cb, beside.grey);
+  ASSERT_EQ(blue.size(), 1u) << "the marker, apart from the post of the other colour";
+  EXPECT_NEAR(blue[0].x, 180, 2);
+  EXPECT_LE(blue[0].height, 20);
+
   Planes cut;  // cut by the image's left edge: of no known width
   cut.robot_top({10, 150}, {20, 8});
   EXPECT_TRUE(marker_regions(cut.cb, cut.grey).empty());

@@ -22,39 +22,48 @@ std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
   CV_Assert(cb.type() == CV_8UC1 && grey.type() == CV_8UC1 && grey.size() == cb.size());
   const cv::Size small(cb.cols / kFactor, cb.rows / kFactor);
   if (small.width < 2 || small.height < 2) return {};
-  thread_local cv::Mat c, g, off, mask, region, around;
+  thread_local cv::Mat c, g, off, mask, region, around, neutral;
   area_resize(cb, c, small);
   bool have_grey = false;  // made on first use: most frames hold no marker candidate
   cv::absdiff(c, cv::Scalar::all(128), off);
-  cv::threshold(off, mask, kMinChroma - 1, 255, cv::THRESH_BINARY);
-  // Each region flood-filled from its first pixel with a label of its own
-  // (1..254): a frame has a few colourful regions, and finding and filling
-  // them costs a fraction of labelling the whole plane
-  // (cv::connectedComponentsWithStats: 0.4 ms).
   std::vector<cv::Rect> out;
-  int label = 0;
-  for (int y = 0; y < small.height && label < 254; ++y) {
-    const std::uint8_t* row = mask.ptr<std::uint8_t>(y);
-    for (int x = 0; label < 254; ++x) {
-      const void* next = std::memchr(row + x, 255, static_cast<std::size_t>(small.width - x));
-      if (next == nullptr) break;
-      x = static_cast<int>(static_cast<const std::uint8_t*>(next) - row);
-      cv::Rect b;
-      const int area = cv::floodFill(mask, {x, y}, ++label, &b, 0, 0, 8);
-      if (area < kMinArea || b.width < b.height) continue;
-      // One cut by the image's edge is of no known width.
-      if (b.x == 0 || b.y == 0 || b.br().x == small.width || b.br().y == small.height) continue;
-      if (!have_grey) area_resize(grey, g, small);
-      have_grey = true;
-      const cv::Rect near = cv::Rect(b.x - 2, b.y - 2, b.width + 4, b.height + 4) & cv::Rect({0, 0}, small);
-      cv::compare(mask(near), label, region, cv::CMP_EQ);
-      cv::dilate(region, around, cv::Mat(), {-1, -1}, 2, cv::BORDER_CONSTANT, cv::Scalar(0));
-      around &= ~region;
-      if (cv::countNonZero(around) == 0 || cv::mean(g(near), around)[0] >= kMaxFaceGrey ||
-          cv::mean(off(near), around)[0] >= kMaxFaceChroma) {
-        continue;
+  // Blue (above neutral) and yellow (below) apart: a marker of one colour
+  // beside a goal's post of the other is a region of its own.
+  for (const bool above : {true, false}) {
+    if (above) {
+      cv::threshold(c, mask, 128 + kMinChroma - 1, 255, cv::THRESH_BINARY);
+    } else {
+      cv::threshold(c, mask, 128 - kMinChroma, 255, cv::THRESH_BINARY_INV);
+    }
+    // Each region flood-filled from its first pixel with a label of its
+    // own (1..254): a frame has a few colourful regions, and finding and
+    // filling them costs a fraction of labelling the whole plane
+    // (cv::connectedComponentsWithStats: 0.4 ms).
+    int label = 0;
+    for (int y = 0; y < small.height && label < 254; ++y) {
+      const std::uint8_t* row = mask.ptr<std::uint8_t>(y);
+      for (int x = 0; label < 254; ++x) {
+        const void* next = std::memchr(row + x, 255, static_cast<std::size_t>(small.width - x));
+        if (next == nullptr) break;
+        x = static_cast<int>(static_cast<const std::uint8_t*>(next) - row);
+        cv::Rect b;
+        const int area = cv::floodFill(mask, {x, y}, ++label, &b, 0, 0, 8);
+        if (area < kMinArea || b.width < b.height) continue;
+        // One cut by the image's edge is of no known width.
+        if (b.x == 0 || b.y == 0 || b.br().x == small.width || b.br().y == small.height) continue;
+        if (!have_grey) area_resize(grey, g, small);
+        have_grey = true;
+        const cv::Rect near = cv::Rect(b.x - 2, b.y - 2, b.width + 4, b.height + 4) & cv::Rect({0, 0}, small);
+        cv::compare(mask(near), label, region, cv::CMP_EQ);
+        cv::dilate(region, around, cv::Mat(), {-1, -1}, 2, cv::BORDER_CONSTANT, cv::Scalar(0));
+        around &= ~region;
+        // The ring's neutral pixels, most of it, are a face: grey enough.
+        cv::compare(off(near), kMaxFaceChroma, neutral, cv::CMP_LT);
+        neutral &= around;
+        const int ring = cv::countNonZero(around), face = cv::countNonZero(neutral);
+        if (ring == 0 || face * 2 < ring || cv::mean(g(near), neutral)[0] >= kMaxFaceGrey) continue;
+        out.emplace_back(b.x * kFactor, b.y * kFactor, b.width * kFactor, b.height * kFactor);
       }
-      out.emplace_back(b.x * kFactor, b.y * kFactor, b.width * kFactor, b.height * kFactor);
     }
   }
   return out;

@@ -23,13 +23,15 @@
 namespace percept::vision {
 
 // The markers' boxes, in image pixels: regions of `cb` (the frame's Cb
-// plane) at least 30 off neutral (a yellow or blue marker), wider than
-// tall (a disc seen from above), not cut by the image's edge (of no known
-// width then), with the grey just round them (a ring two pixels wide,
-// `grey` the frame's grey plane) under kMaxFaceGrey and within
-// kMaxFaceChroma of neutral in Cb: a robot's top face (grey 80-95 round
-// the markers of robots seen far) or body, not a wall (lighter) or the
-// carpet (Cb 23 off). Read at half the size.
+// plane) at least 30 above neutral (blue) or below it (yellow), each
+// colour apart (a marker touching a goal's post of the other colour is a
+// region of its own), wider than tall (a disc seen from above), not cut
+// by the image's edge (of no known width then), and with a ring two
+// pixels wide round them that is mostly neutral (within kMaxFaceChroma in
+// Cb) and, there, darker than kMaxFaceGrey (`grey`: the frame's grey
+// plane): a robot's top face (grey 80-95 round the markers of robots seen
+// far) or body, not a wall (lighter) or the carpet (Cb 23 off). Read at
+// half the size.
 constexpr double kMaxFaceGrey = 100;
 constexpr double kMaxFaceChroma = 12;
 std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey);
