@@ -171,6 +171,10 @@ cv::Rect team_window(const ClassModel& m, const cv::Rect& window, const cv::Rect
   return object_crop(box, {box.x + box.width / 2, box.y + box.height / 2}, m.info.margin, image, 1.0, aspect).value_or(window);
 }
 
+// Whether robot `a` stands in front of robot `b`: lower in the image,
+// nearer on the floor.
+bool in_front_of(const Detection& a, const Detection& b) { return a.box.br().y > b.box.br().y; }
+
 // The marker (of `markers`, marker_regions) on detection i's robot: of
 // the markers whose centre lies in the upper half of its box, not in the
 // box of a robot in front (lower in the image), within kMarkerCentre of the
@@ -190,7 +194,7 @@ std::optional<cv::Rect> own_marker(const std::vector<Detection>& dets, std::size
     if (std::abs(m.width / share - box.width) > kMarkerFit * box.width) continue;
     bool hidden = false;
     for (std::size_t k = first; k < dets.size(); ++k) {
-      hidden = hidden || (k != i && dets[k].box.br().y > box.br().y && dets[k].box.contains(c));
+      hidden = hidden || (k != i && in_front_of(dets[k], dets[i]) && dets[k].box.contains(c));
     }
     if (!hidden && (!best || m.br().y > best->br().y)) best = m;
   }
@@ -222,7 +226,7 @@ void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vecto
     const bool markers = team.kind() == TeamFeatures::kMarker;
     for (std::size_t k = first; markers && k < dets.size(); ++k) {
       const cv::Rect hides = past_edges(dets[k].box, image, w) & w;
-      if (k == i || dets[k].box.br().y <= dets[i].box.br().y || hides.empty()) continue;
+      if (k == i || !in_front_of(dets[k], dets[i]) || hides.empty()) continue;
       if (!painted) pixels = pixels.clone();  // not the frame's own pixels
       painted = true;
       const double sx = static_cast<double>(pixels.cols) / w.width, sy = static_cast<double>(pixels.rows) / w.height;

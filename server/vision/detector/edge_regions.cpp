@@ -11,7 +11,6 @@ namespace percept::vision {
 namespace {
 
 constexpr int kFactor = 4;        // image px per plane px read
-constexpr int kMinChroma = 30;    // off neutral, as box refinement's refine_colour
 constexpr double kMinFill = 0.3;  // of its box: a region, not a thin line along the edge
 constexpr double kMinAround = 75;  // mean grey just around it: not on a robot's dark body
 constexpr int kMaxDarkGrey = 70;    // a robot's body (grey 30-50 over 570-970 lux) is darker, and grey (kMaxBodyChroma)
@@ -80,11 +79,7 @@ std::vector<cv::Rect> edge_regions(const cv::Mat& chroma, const cv::Mat& grey, i
   area_resize(chroma, plane, small);
   bool have_grey = false;
   for (const bool above : {false, true}) {
-    if (above) {
-      cv::threshold(plane, mask, 128 + kMinChroma - 1, 255, cv::THRESH_BINARY);
-    } else {
-      cv::threshold(plane, mask, 128 - kMinChroma, 255, cv::THRESH_BINARY_INV);
-    }
+    colour_mask(plane, above, mask);
     const auto keep = [&](int label, const cv::Rect& b, int area) {
       if (b.height * kFactor < min_height_px || area < kMinFill * b.area()) return false;
       if (!have_grey) area_resize(grey, grey_small, small);
@@ -97,14 +92,28 @@ std::vector<cv::Rect> edge_regions(const cv::Mat& chroma, const cv::Mat& grey, i
   return out;
 }
 
-bool on_dark_body(const cv::Mat& labels, int label, const cv::Rect& box, const cv::Mat& grey) {
-  CV_Assert(grey.type() == CV_8UC1 && grey.size() == labels.size());
+void colour_mask(const cv::Mat& chroma, bool above, cv::Mat& mask) {
+  if (above) {
+    cv::threshold(chroma, mask, 128 + kMinColourChroma - 1, 255, cv::THRESH_BINARY);
+  } else {
+    cv::threshold(chroma, mask, 128 - kMinColourChroma, 255, cv::THRESH_BINARY_INV);
+  }
+}
+
+cv::Rect ring_around(const cv::Mat& labels, int label, const cv::Rect& box, cv::Mat& ring) {
   // Read in the region's box and two pixels more.
-  thread_local cv::Mat region, around;
+  thread_local cv::Mat region;
   const cv::Rect near = cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) & cv::Rect({0, 0}, labels.size());
   cv::compare(labels(near), label, region, cv::CMP_EQ);
-  cv::dilate(region, around, cv::Mat(), {-1, -1}, 2, cv::BORDER_CONSTANT, cv::Scalar(0));
-  around &= ~region;
+  cv::dilate(region, ring, cv::Mat(), {-1, -1}, 2, cv::BORDER_CONSTANT, cv::Scalar(0));
+  ring &= ~region;
+  return near;
+}
+
+bool on_dark_body(const cv::Mat& labels, int label, const cv::Rect& box, const cv::Mat& grey) {
+  CV_Assert(grey.type() == CV_8UC1 && grey.size() == labels.size());
+  thread_local cv::Mat around;
+  const cv::Rect near = ring_around(labels, label, box, around);
   return cv::countNonZero(around) > 0 && cv::mean(grey(near), around)[0] < kMinAround;
 }
 
@@ -143,7 +152,7 @@ std::vector<cv::Rect> bright_edge_regions(const cv::Mat& chroma, int min_height_
   if (small.width < 2 || small.height < 2) return {};
   thread_local cv::Mat plane, mask;
   area_resize(chroma, plane, small);
-  cv::threshold(plane, mask, 128 + kMinChroma - 1, 255, cv::THRESH_BINARY);
+  colour_mask(plane, true, mask);
   return half_shown_regions(mask, min_height_px, false);
 }
 

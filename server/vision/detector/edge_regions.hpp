@@ -77,6 +77,20 @@ std::vector<cv::Rect> edge_candidates(Refine refine, const cv::Mat& channel, Fra
 constexpr int kMaxBodyChroma = 24;
 inline bool body_grey(int cr, int cb) { return std::abs(cr - 128) + std::abs(cb - 128) <= kMaxBodyChroma; }
 
+// A strong colour in a chroma plane: this far from neutral (128) or more,
+// as box refinement's refine_colour asks of a goal's colour.
+constexpr int kMinColourChroma = 30;
+// `mask` (8-bit): 255 where `chroma` is kMinColourChroma or more above
+// neutral (`above`: blue in Cb, the ball in Cr) or below it (yellow in
+// Cb), else 0.
+void colour_mask(const cv::Mat& chroma, bool above, cv::Mat& mask);
+
+// The ring two pixels wide round region `label` of `labels` (8-bit or
+// 32-bit labels; `box`, its box there), as the mask `ring` over the box
+// and two pixels more (within the labels), which it returns: where the
+// region's surroundings are read (on_dark_body, marker_regions).
+cv::Rect ring_around(const cv::Mat& labels, int label, const cv::Rect& box, cv::Mat& ring);
+
 // Whether region `label` of `labels` (8-bit or 32-bit labels; `box`, its
 // box there) lies on a robot's dark body: the grey just around it, a ring
 // two pixels wide inside the image, averages under 75 (`grey`: the grey

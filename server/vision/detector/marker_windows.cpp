@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/detector/edge_regions.hpp"
 #include "vision/haar/area_resize.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 
@@ -13,7 +14,6 @@ namespace percept::vision {
 namespace {
 
 constexpr int kFactor = 2;      // image px per plane px read
-constexpr int kMinChroma = 30;  // off neutral, as the goals' colour regions
 constexpr int kMinArea = 3;     // plane px: a marker 12 image px in view or more
 
 }  // namespace
@@ -22,7 +22,7 @@ std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
   CV_Assert(cb.type() == CV_8UC1 && grey.type() == CV_8UC1 && grey.size() == cb.size());
   const cv::Size small(cb.cols / kFactor, cb.rows / kFactor);
   if (small.width < 2 || small.height < 2) return {};
-  thread_local cv::Mat c, g, off, mask, region, around, neutral;
+  thread_local cv::Mat c, g, off, mask, around, neutral;
   area_resize(cb, c, small);
   bool have_grey = false;  // made on first use: most frames hold no marker candidate
   cv::absdiff(c, cv::Scalar::all(128), off);
@@ -30,11 +30,7 @@ std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
   // Blue (above neutral) and yellow (below) apart: a marker of one colour
   // beside a goal's post of the other is a region of its own.
   for (const bool above : {true, false}) {
-    if (above) {
-      cv::threshold(c, mask, 128 + kMinChroma - 1, 255, cv::THRESH_BINARY);
-    } else {
-      cv::threshold(c, mask, 128 - kMinChroma, 255, cv::THRESH_BINARY_INV);
-    }
+    colour_mask(c, above, mask);
     // Each region flood-filled from its first pixel with a label of its
     // own (1..254): a frame has a few colourful regions, and finding and
     // filling them costs a fraction of labelling the whole plane
@@ -53,10 +49,7 @@ std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
         if (b.x == 0 || b.y == 0 || b.br().x == small.width || b.br().y == small.height) continue;
         if (!have_grey) area_resize(grey, g, small);
         have_grey = true;
-        const cv::Rect near = cv::Rect(b.x - 2, b.y - 2, b.width + 4, b.height + 4) & cv::Rect({0, 0}, small);
-        cv::compare(mask(near), label, region, cv::CMP_EQ);
-        cv::dilate(region, around, cv::Mat(), {-1, -1}, 2, cv::BORDER_CONSTANT, cv::Scalar(0));
-        around &= ~region;
+        const cv::Rect near = ring_around(mask, label, b, around);
         // The ring's neutral pixels, most of it, are a face: grey enough.
         cv::compare(off(near), kMaxFaceChroma, neutral, cv::CMP_LT);
         neutral &= around;
