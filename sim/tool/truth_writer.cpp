@@ -30,7 +30,7 @@ std::string voc_xml(const std::string& folder, const std::string& filename, cons
     const std::string team = t.kind == Kind::kBall || t.kind == Kind::kObstacle ? "" : team_name(t.team);
     x << "  <object>\n    <name>" << kind_name(t.kind) << "</name>\n";
     if (!team.empty()) x << "    <team>" << team << "</team>\n";
-    if (t.kind == Kind::kTeammate || t.kind == Kind::kOpponent) x << "    <marker_px>" << t.marker_pixels << "</marker_px>\n";
+    if (is_robot(t.kind)) x << "    <marker_px>" << t.marker_pixels << "</marker_px>\n";
     x << "    <pose>Unspecified</pose>\n    <truncated>" << (t.visible_fraction < 0.99 ? 1 : 0) << "</truncated>\n"
       << "    <difficult>" << (must_find(t) ? 0 : 1) << "</difficult>\n"
       << "    <bndbox><xmin>" << t.box.x + 1 << "</xmin><ymin>" << t.box.y + 1 << "</ymin><xmax>"

@@ -20,6 +20,8 @@
 namespace percept::sim {
 
 enum class Kind { kBall, kTeammate, kOpponent, kGoal, kObstacle };
+// A robot of either team.
+inline bool is_robot(Kind k) { return k == Kind::kTeammate || k == Kind::kOpponent; }
 enum class Team { kYellow, kBlue };
 
 struct Rgb {

@@ -151,7 +151,7 @@ TEST(Detector, ARobotsMarkerSeenCloseIsNoGoal) {
   w.robots.push_back({sim::Team::kBlue, 1, {-47, 0, 180}, {}});
   const auto frame = r.render(w, {}, 1);
   const auto robot = std::find_if(frame.objects.begin(), frame.objects.end(), [](const auto& o) {
-    return o.kind == sim::Kind::kOpponent || o.kind == sim::Kind::kTeammate;
+    return sim::is_robot(o.kind);
   });
   ASSERT_NE(robot, frame.objects.end());
   ASSERT_GT(robot->marker_pixels, 2000) << "the marker must be large in the image";
@@ -197,7 +197,7 @@ TEST(Detector, ARobotCutByTheImagesCornerIsFoundByItsDarkRegionAtTheEdge) {
   const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
   const DatasetImage d = dataset_image(777, 848, 780);
   const auto cut = std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) {
-    return (o.kind == sim::Kind::kOpponent || o.kind == sim::Kind::kTeammate) && o.box.y == 0 && o.box.br().x == 640;
+    return sim::is_robot(o.kind) && o.box.y == 0 && o.box.br().x == 640;
   });
   ASSERT_NE(cut, d.frame.objects.end());
   ASSERT_GE(cut->visible_fraction, 0.5);
@@ -213,7 +213,7 @@ TEST(Detector, ARobotTallerThanTheImageIsFoundByItsDarkRegionAtTheEdge) {
   const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
   const DatasetImage d = dataset_image(991, 171, 800);
   const auto close = std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) {
-    return (o.kind == sim::Kind::kOpponent || o.kind == sim::Kind::kTeammate) && o.box.height == 480;
+    return sim::is_robot(o.kind) && o.box.height == 480;
   });
   ASSERT_NE(close, d.frame.objects.end());
   ASSERT_GE(close->visible_fraction, 0.5);
@@ -312,7 +312,7 @@ TEST(Detector, ARobotHalfHiddenIsFoundWholeNotByAWindowOnItsPart) {
   const DatasetImage d = dataset_image(991, 876, 570);
   std::vector<cv::Rect> robots;
   for (const auto& o : d.frame.objects) {
-    if (o.kind == sim::Kind::kOpponent || o.kind == sim::Kind::kTeammate) robots.push_back(o.box);
+    if (sim::is_robot(o.kind)) robots.push_back(o.box);
   }
   ASSERT_EQ(robots.size(), 2u);
   const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
