@@ -85,6 +85,35 @@ TEST(RefineBlob, NothingBrightOrSomethingElseKeepsTheWindowBox) {
   EXPECT_THROW(parse_refine("blobby"), std::invalid_argument);
 }
 
+// A robot behind another, cut by the top edge: its body (grey 35, rows
+// 0..49) shows beside the body in front (grey 40, rows 20..119, columns
+// 60..139), and the two join in grey, so its dark box ran on to row 119.
+TEST(TrimBehind, TheBoxOfARobotBehindEndsWhereItsOwnBodyDoesBesideTheOneInFront) {
+  cv::Mat img = floor_image({200, 160}, 5);
+  cv::rectangle(img, cv::Rect(20, 0, 70, 50), cv::Scalar(35), cv::FILLED);
+  const cv::Rect front(60, 20, 80, 100);
+  cv::rectangle(img, front, cv::Scalar(40), cv::FILLED);
+  const cv::Rect joined(20, 0, 120, 120);
+  EXPECT_EQ(trim_behind(img, joined, {front}), cv::Rect(20, 0, 120, 50));
+  // Nothing in front: as it was.
+  EXPECT_EQ(trim_behind(img, joined, {}), joined);
+  // Under a quarter of its columns free of the robot in front: as it was.
+  EXPECT_EQ(trim_behind(img, joined, {cv::Rect(25, 20, 115, 100)}), joined);
+  // A robot in front that only covers rows below the box frees its columns.
+  EXPECT_EQ(trim_behind(img, cv::Rect(20, 0, 70, 50), {cv::Rect(60, 60, 80, 60)}), cv::Rect(20, 0, 70, 50));
+}
+
+TEST(TrimBehind, ABottomAFewRowsHigherInTheFreeColumnsIsTheBodysCurveAndStays) {
+  cv::Mat img = floor_image({200, 160}, 6);
+  // A body whose bottom in its left columns (free) is 3 rows above its
+  // bottom in the middle, where a robot in front overlaps its last rows.
+  cv::rectangle(img, cv::Rect(20, 0, 60, 37), cv::Scalar(35), cv::FILLED);
+  cv::rectangle(img, cv::Rect(40, 37, 40, 3), cv::Scalar(35), cv::FILLED);
+  const cv::Rect front(40, 38, 100, 80);
+  cv::rectangle(img, front, cv::Scalar(40), cv::FILLED);
+  EXPECT_EQ(trim_behind(img, cv::Rect(20, 0, 60, 40), {front}), cv::Rect(20, 0, 60, 40));
+}
+
 // Cb of a yellow goal (far below neutral) in two parts beside a robot
 // (neutral), over carpet (a little below neutral) and a white wall.
 cv::Mat goal_scene() {

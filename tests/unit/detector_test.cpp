@@ -323,6 +323,25 @@ TEST(Detector, ARobotHalfHiddenIsFoundWholeNotByAWindowOnItsPart) {
   EXPECT_EQ(found.size(), 2u);
 }
 
+// A robot behind another, cut by the image's top (first held-out set,
+// seed 777, image 877, 660 lux): in grey its body joins the one in front,
+// and its box had run down into that one's body, matching neither robot.
+// Trimmed to its own body (trim_behind), it is its robot's box.
+TEST(Detector, ARobotBehindAnotherIsBoxedByItsOwnBodyNotTheOneInFront) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const DatasetImage d = dataset_image(777, 877, 660);
+  std::vector<cv::Rect> robots;
+  for (const auto& o : d.frame.objects) {
+    if (sim::is_robot(o.kind)) robots.push_back(o.box);
+  }
+  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+  ASSERT_GE(found.size(), 2u);
+  for (const Detection& x : found) {
+    EXPECT_TRUE(std::any_of(robots.begin(), robots.end(), [&](const cv::Rect& r) { return eval::iou(x.box, r) >= 0.5; }))
+        << x.box << " is no robot's box";
+  }
+}
+
 // A blue robot half hidden beside and behind others (second held-out set,
 // seed 991, image 584, 780 lux: 101x99 px, 0.53 of it in view): no cascade
 // window of its own, but its marker shows; the window under it

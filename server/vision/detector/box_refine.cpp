@@ -107,6 +107,34 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
   return r;
 }
 
+// A bottom a little higher in the free columns is the bottom edge's curve
+// (lowest in the middle of the body), and the threshold eating its edge in
+// bright light; a body in front takes far more (a third to a half of the
+// box in the first held-out set's cases).
+constexpr double kMinTrim = 0.9;
+
+cv::Rect trim_behind(const cv::Mat& grey, const cv::Rect& box, const std::vector<cv::Rect>& in_front) {
+  const cv::Rect b = box & cv::Rect({0, 0}, grey.size());
+  std::vector<int> free_columns;
+  for (int x = b.x; x < b.br().x; ++x) {
+    const bool covered = std::any_of(in_front.begin(), in_front.end(), [&](const cv::Rect& f) {
+      return x >= f.x && x < f.br().x && f.y < b.br().y && f.br().y > b.y;
+    });
+    if (!covered) free_columns.push_back(x);
+  }
+  if (b.empty() || free_columns.size() * 4 < static_cast<std::size_t>(b.width)) return box;
+  const std::size_t enough = std::max<std::size_t>(1, free_columns.size() / 5);
+  for (int y = b.br().y - 1; y > b.y; --y) {
+    const std::uint8_t* row = grey.ptr<std::uint8_t>(y);
+    std::size_t dark = 0;
+    for (const int x : free_columns) dark += row[x] < kMaxDarkGrey;
+    if (dark < enough) continue;
+    const int height = y + 1 - box.y;
+    return height < kMinTrim * box.height ? cv::Rect(box.x, box.y, box.width, height) : box;
+  }
+  return box;
+}
+
 std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window, const cv::Mat& grey, const cv::Mat& red) {
   const cv::Rect roi = window & cv::Rect({0, 0}, chroma.size());
   if (roi.width < 4 || roi.height < 4) return std::nullopt;

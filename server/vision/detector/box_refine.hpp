@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -25,6 +26,18 @@ Refine parse_refine(const std::string& name);
 // `box` by IoU under 0.3).
 // `dark`: the dark region instead (robots' bodies in grey).
 std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box, bool dark = false);
+
+// The box of a robot seen behind others, `box` (its dark_blob box), with
+// its bottom where its own body ends: in grey its body joins theirs, and
+// the box ran on down into the body in front (first held-out set: six of
+// its eight robot false alarms were such boxes of a robot behind, cut by
+// the image's top). `in_front`: the boxes of the robots in front of it
+// (lower in the image) that overlap it. The bottom is the lowest row whose
+// pixels are dark (grey under kMaxDarkGrey) in at least a fifth of the
+// box's columns that none of them covers; `box` as it is when under a
+// quarter of its columns are free, or no row is dark there, or that row
+// is not above the box's bottom.
+cv::Rect trim_behind(const cv::Mat& grey, const cv::Rect& box, const std::vector<cv::Rect>& in_front);
 
 // For objects of a strong colour in a chroma channel (goals in Cb: yellow
 // far below neutral 128, blue far above): Otsu's threshold splits the

@@ -175,6 +175,24 @@ cv::Rect team_window(const ClassModel& m, const cv::Rect& window, const cv::Rect
 // nearer on the floor.
 bool in_front_of(const Detection& a, const Detection& b) { return a.box.br().y > b.box.br().y; }
 
+// Each of the detections from `first` on (robots) seen behind others of
+// them: its box trimmed to its own body (trim_behind).
+void trim_robots_behind(const cv::Mat& grey, std::vector<Detection>& dets, std::size_t first) {
+  std::vector<cv::Rect> trimmed;
+  for (std::size_t i = first; i < dets.size(); ++i) {
+    std::vector<cv::Rect> fronts;
+    for (std::size_t k = first; k < dets.size(); ++k) {
+      if (k != i && in_front_of(dets[k], dets[i]) && !(dets[k].box & dets[i].box).empty()) fronts.push_back(dets[k].box);
+    }
+    trimmed.push_back(fronts.empty() ? dets[i].box : trim_behind(grey, dets[i].box, fronts));
+  }
+  for (std::size_t i = first; i < dets.size(); ++i) {
+    Detection& d = dets[i];
+    d.box = trimmed[i - first];
+    d.centroid = {d.box.x + d.box.width / 2.0, d.box.y + d.box.height / 2.0};
+  }
+}
+
 // The marker (of `markers`, marker_regions) on detection i's robot: of
 // the markers whose centre lies in the upper half of its box, not in the
 // box of a robot in front (lower in the image), within kMarkerCentre of the
@@ -447,6 +465,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       out.push_back(d);
       team_windows.push_back(team_window(m, kept[i], d.box, bgr.size()));
     }
+    if (m.info.refine == Refine::kDarkBlob) trim_robots_behind(channel, out, first);
     if (m.team) read_teams(*m.team, bgr, team_windows, out, first, marker_boxes, m.info.marker_share);
     if (m.info.one_per_team) merge_per_team(out, first);
     ms.post_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t2).count();

@@ -13,7 +13,6 @@ namespace {
 constexpr int kFactor = 4;        // image px per plane px read
 constexpr double kMinFill = 0.3;  // of its box: a region, not a thin line along the edge
 constexpr double kMinAround = 75;  // mean grey just around it: not on a robot's dark body
-constexpr int kMaxDarkGrey = 70;    // a robot's body (grey 30-50 over 570-970 lux) is darker, and grey (kMaxBodyChroma)
 constexpr int kMinDarkHeightPx = 24;
 constexpr double kMinShown = 0.5;   // of a robot or ball: its width when cut at a side, its height at the top
 

@@ -75,6 +75,8 @@ std::vector<cv::Rect> edge_candidates(Refine refine, const cv::Mat& channel, Fra
 // The team classifier reads markers off such pixels; dark_edge_regions
 // finds bodies by them.
 constexpr int kMaxBodyChroma = 24;
+// A robot's body (grey 30-50 over 570-970 lux) is darker than this.
+constexpr int kMaxDarkGrey = 70;
 inline bool body_grey(int cr, int cb) { return std::abs(cr - 128) + std::abs(cb - 128) <= kMaxBodyChroma; }
 
 // A strong colour in a chroma plane: this far from neutral (128) or more,
