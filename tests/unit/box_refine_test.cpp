@@ -97,7 +97,7 @@ TEST(TrimBehind, TheBoxOfARobotBehindEndsWhereItsOwnBodyDoesBesideTheOneInFront)
   EXPECT_EQ(trim_behind(img, joined, {front}), cv::Rect(20, 0, 120, 50));
   // Nothing in front: as it was.
   EXPECT_EQ(trim_behind(img, joined, {}), joined);
-  // Under a quarter of its columns free of the robot in front: as it was.
+  // Under a fifth of its columns free of the robot in front: as it was.
   EXPECT_EQ(trim_behind(img, joined, {cv::Rect(25, 20, 115, 100)}), joined);
   // A robot in front that only covers rows below the box frees its columns.
   EXPECT_EQ(trim_behind(img, cv::Rect(20, 0, 70, 50), {cv::Rect(60, 60, 80, 60)}), cv::Rect(20, 0, 70, 50));

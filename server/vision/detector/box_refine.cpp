@@ -122,7 +122,7 @@ cv::Rect trim_behind(const cv::Mat& grey, const cv::Rect& box, const std::vector
     });
     if (!covered) free_columns.push_back(x);
   }
-  if (b.empty() || free_columns.size() * 4 < static_cast<std::size_t>(b.width)) return box;
+  if (b.empty() || free_columns.size() * 5 < static_cast<std::size_t>(b.width)) return box;
   const std::size_t enough = std::max<std::size_t>(1, free_columns.size() / 5);
   for (int y = b.br().y - 1; y > b.y; --y) {
     const std::uint8_t* row = grey.ptr<std::uint8_t>(y);

@@ -35,8 +35,9 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
 // (lower in the image) that overlap it. The bottom is the lowest row whose
 // pixels are dark (grey under kMaxDarkGrey) in at least a fifth of the
 // box's columns that none of them covers; `box` as it is when under a
-// quarter of its columns are free, or no row is dark there, or that row
-// is not above the box's bottom.
+// fifth of its columns are free (one of the six, a tenth free, keeps its
+// box), or no row is dark there, or that row leaves 90 % of the box's
+// height or more (kMinTrim).
 cv::Rect trim_behind(const cv::Mat& grey, const cv::Rect& box, const std::vector<cv::Rect>& in_front);
 
 // For objects of a strong colour in a chroma channel (goals in Cb: yellow
