@@ -323,5 +323,29 @@ TEST(DropGoalsOnRobots, AGoalMostlyInsideARobotsBoxGoes) {
   EXPECT_EQ(e.size(), 1u);
 }
 
+TEST(DropRobotsInsideFront, ARobotsBoxInsideTheBoxOfOneInFrontIsAPartOfIt) {
+  std::vector<Detection> d{
+      det("ball", {460, 100, 30, 30}),     // before `first`: not this model's
+      det("robot", {450, 0, 190, 390}),    // seen close, cut by the top
+      det("robot", {450, 0, 190, 150}),    // its upper part: inside, ending higher
+      det("robot", {300, 0, 180, 120}),    // a robot behind, beside it: a sixth inside
+      det("robot", {470, 300, 100, 100}),  // a robot in front of it, lower: stays
+  };
+  drop_robots_inside_front(d, 1);
+  ASSERT_EQ(d.size(), 4u);
+  EXPECT_EQ(d[0].cls, "ball");
+  EXPECT_EQ(d[1].box, cv::Rect(450, 0, 190, 390));
+  EXPECT_EQ(d[2].box, cv::Rect(300, 0, 180, 120));
+  EXPECT_EQ(d[3].box, cv::Rect(470, 300, 100, 100));
+  // Just under kInsideFront inside: stays; at it, goes.
+  const int in = static_cast<int>(kInsideFront * 100);
+  std::vector<Detection> e{det("robot", {0, 0, 100, 200}), det("robot", {100 - in + 1, 10, 100, 50})};
+  drop_robots_inside_front(e, 0);
+  EXPECT_EQ(e.size(), 2u);
+  e[1].box.x -= 1;
+  drop_robots_inside_front(e, 0);
+  EXPECT_EQ(e.size(), 1u);
+}
+
 }  // namespace
 }  // namespace percept::vision

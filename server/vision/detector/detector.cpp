@@ -322,6 +322,17 @@ void drop_goals_on_robots(std::vector<Detection>& dets) {
   erase_marked(dets, drop);
 }
 
+void drop_robots_inside_front(std::vector<Detection>& dets, std::size_t first) {
+  std::vector<bool> drop(dets.size(), false);
+  for (std::size_t i = first; i < dets.size(); ++i) {
+    for (std::size_t k = first; k < dets.size(); ++k) {
+      const bool inside = (dets[k].box & dets[i].box).area() >= kInsideFront * dets[i].box.area();
+      if (k != i && in_front_of(dets[k], dets[i]) && inside) drop[i] = true;
+    }
+  }
+  erase_marked(dets, drop);
+}
+
 void merge_per_team(std::vector<Detection>& dets, std::size_t first) {
   std::vector<Detection> merged;
   for (std::size_t i = first; i < dets.size(); ++i) {
@@ -467,6 +478,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     }
     if (m.info.refine == Refine::kDarkBlob) trim_robots_behind(channel, out, first);
     if (m.team) read_teams(*m.team, bgr, team_windows, out, first, marker_boxes, m.info.marker_share);
+    if (m.info.refine == Refine::kDarkBlob) drop_robots_inside_front(out, first);
     if (m.info.one_per_team) merge_per_team(out, first);
     ms.post_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t2).count();
     if (stats) stats->push_back(std::move(ms));

@@ -135,6 +135,17 @@ void keep_one_class_per_object(std::vector<Detection>& detections);
 constexpr double kInsideRobot = 0.7;
 void drop_goals_on_robots(std::vector<Detection>& detections);
 
+// Of detections [first, end) of one model (robots), those whose box lies
+// mostly (kInsideFront of it) inside the box of one in front (lower in the
+// image) go: a robot behind shows round the one in front, above its top
+// face or beside it, and one inside its box is a part of it, such as its
+// upper body above the edge of its top face's shading seen close (first
+// held-out set: robot false alarms 0.003 -> 0.002 a frame, 570 lux 0.013
+// -> 0.007; second 0.009 -> 0.008; no robot lost; at 0.75, robots behind
+// were lost). Detector::detect does this after reading teams.
+constexpr double kInsideFront = 0.85;
+void drop_robots_inside_front(std::vector<Detection>& detections, std::size_t first);
+
 // Whether a detection's box (refined), not cut by the image's top or
 // bottom, is under kMinStandingHeight of the height of an object standing
 // on the floor at its bottom row: a part of one, such as the part of a
