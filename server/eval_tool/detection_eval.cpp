@@ -71,6 +71,10 @@ void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& tru
       ++t.false_alarms;
       t.false_alarms_team_unknown += !m.teams.empty() && dets[d].team.empty();
       t.false_alarm_boxes.push_back(dets[d].box);
+      const bool on_hidden = std::any_of(gt.begin(), gt.end(), [&](const vision::VocObject* o) {
+        return o->difficult && (o->box & dets[d].box).area() >= kOnHidden * dets[d].box.area();
+      });
+      t.false_alarms_on_hidden += on_hidden;
     }
   }
   for (std::size_t k = 0; k < gt.size(); ++k) {

@@ -41,6 +41,12 @@ struct Tally {
   // team unknown: perceptd sends these as OBSTACLE (a robot of either team,
   // or an obstacle), the others as a teammate or an opponent.
   long false_alarms_team_unknown = 0;
+  // Of the false alarms, those whose box lies mostly (kOnHidden of it)
+  // inside the box of an object of the class that nobody must find (a
+  // VOC "difficult" one: under half of it in view, or under 8 px tall):
+  // its part in view, boxed. Still false alarms (the truth's box is the
+  // whole object's); counted apart to tell them from detections of nothing.
+  long false_alarms_on_hidden = 0;
   std::map<int, std::pair<long, long>> by_height;  // height bucket (px, lower edge) -> (must, found)
   double cascade_ms = 0, svm_ms = 0;
   double prior_ms = 0, channel_ms = 0, resize_ms = 0, integral_ms = 0, windows_ms = 0;  // of cascade_ms
@@ -49,6 +55,8 @@ struct Tally {
   long windows = 0, cascade_accepted = 0, svm_rejected = 0, edge_candidates = 0, marker_candidates = 0;
   std::vector<cv::Rect> missed, false_alarm_boxes, wrong_team;  // of the last image scored
 };
+
+constexpr double kOnHidden = 0.7;
 
 // Adds one image's result for model `m` to `t`.
 void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& truth,

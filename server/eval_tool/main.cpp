@@ -64,6 +64,7 @@ void print(const std::map<Row, eval::Tally>& tally, std::ostream& js) {
        << ", \"classification_rate\": " << cls << ", \"classification_rate_marker_seen\": " << cls_seen
        << ", \"team_unknown\": " << t.team_unknown
        << ", \"false_positives_per_frame_with_a_team\": " << ratio(t.false_alarms - t.false_alarms_team_unknown, t.images)
+       << ", \"false_alarms\": " << t.false_alarms << ", \"false_alarms_on_hidden_objects\": " << t.false_alarms_on_hidden
        << ", \"precision\": " << precision
        << ", \"false_positives_per_frame\": " << fpf << ", \"cascade_ms_per_frame\": " << t.cascade_ms / n
        << ", \"svm_ms_per_frame\": " << t.svm_ms / n << ", \"windows_per_frame\": " << static_cast<double>(t.windows) / n
@@ -89,6 +90,10 @@ void print_details(const std::map<Row, eval::Tally>& tally) {
       std::printf("\n  false alarms: %ld, %ld of them with their team unknown (perceptd: OBSTACLE): %.3f per frame as a "
                   "teammate or opponent", t.false_alarms, t.false_alarms_team_unknown,
                   ratio(t.false_alarms - t.false_alarms_team_unknown, t.images));
+    }
+    if (t.false_alarms > 0) {
+      std::printf("\n  false alarms on objects under half in view (their part in view boxed): %ld of %ld",
+                  t.false_alarms_on_hidden, t.false_alarms);
     }
     const double n = static_cast<double>(std::max<long>(1, t.images));
     std::printf("\n  per frame: %.0f windows, rejected by stage:", static_cast<double>(t.windows) / n);

@@ -50,6 +50,22 @@ TEST(DetectionEval, MatchesByIoUAndIgnoresDifficultObjects) {
   EXPECT_EQ(t.false_alarms, 2) << "the far-off box and the stray one; the robot is another model's";
   ASSERT_EQ(t.missed.size(), 1u);
   EXPECT_EQ(t.missed[0], cv::Rect(500, 300, 20, 20));
+  EXPECT_EQ(t.false_alarms_on_hidden, 0);
+}
+
+TEST(DetectionEval, AFalseAlarmOnTheVisiblePartOfAHiddenObjectIsCountedApart) {
+  const auto robot = model("robot", {"teammate"});
+  // A robot mostly hidden (difficult): a box of its part in view (IoU
+  // 0.25 with its whole box); a box half on it and half off; and one on
+  // nothing.
+  const std::vector<vision::VocObject> truth = {object("teammate", {100, 0, 100, 80}, "", -1, true)};
+  const std::vector<vision::Detection> dets = {detection("robot", {100, 0, 50, 40}), detection("robot", {170, 0, 60, 40}),
+                                               detection("robot", {400, 200, 50, 50})};
+  Tally t;
+  score(robot, truth, dets, {}, t);
+  EXPECT_EQ(t.must, 0);
+  EXPECT_EQ(t.false_alarms, 3);
+  EXPECT_EQ(t.false_alarms_on_hidden, 1);
 }
 
 TEST(DetectionEval, ATeamIsNeededWhereTheMarkerShowsAndNeverWrong) {
