@@ -413,5 +413,24 @@ TEST(Detector, ARobotBeforeAGoalOfTheOtherColourIsReadByItsMarker) {
   EXPECT_EQ(yellow, 2);
 }
 
+// A yellow robot behind a blue one (second held-out set, seed 991, image
+// 614, 780 lux): its marker shows over the blue one's top face, inside the
+// blue one's box, which has its own marker lower down. The yellow marker
+// is the robot behind's, and gives its team.
+TEST(Detector, AMarkerAboveTheOwnMarkerOfTheRobotInFrontIsTheOneBehinds) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const DatasetImage d = dataset_image(991, 614, 780);
+  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+  int robots = 0;
+  for (const auto& o : d.frame.objects) {
+    if (!sim::is_robot(o.kind) || o.visible_fraction < 0.5) continue;
+    const auto it = std::find_if(found.begin(), found.end(), [&](const Detection& x) { return eval::iou(x.box, o.box) >= 0.5; });
+    ASSERT_NE(it, found.end()) << o.box;
+    EXPECT_EQ(it->team, o.team == sim::Team::kYellow ? "yellow" : "blue") << o.box;
+    ++robots;
+  }
+  EXPECT_EQ(robots, 2);
+}
+
 }  // namespace
 }  // namespace percept::vision

@@ -193,34 +193,48 @@ void trim_robots_behind(const cv::Mat& grey, std::vector<Detection>& dets, std::
   }
 }
 
-// The marker (of `markers`, marker_regions) on detection i's robot: of
-// the markers whose centre lies in the upper half of its box, not in the
-// box of a robot in front (lower in the image), within kMarkerCentre of the
-// box's width from its middle and whose width, grown by 1 / `share`, is
-// within kMarkerFit of the box's, the lowest (a marker of a robot behind,
-// showing over this one's top face, is higher). nullopt: none.
+// The marker (of `markers`, marker_regions) on each robot of detections
+// [first, end), per detection from `first` (nullopt: none): of the markers
+// whose centre lies in the upper half of its box, within kMarkerCentre of
+// the box's width from its middle and whose width, grown by 1 / `share`,
+// is within kMarkerFit of the box's, the lowest (a marker of a robot
+// behind, showing over this one's top face, is higher). A marker inside
+// the box of a robot in front (lower in the image) is not this one's,
+// unless that robot has its own marker lower down and apart from it: a
+// robot has one marker, and the one behind shows its own over the front
+// one's (second held-out set, 780 lux: 97.08 -> 97.66 % with the right
+// team). Robots are taken front first, so those in front have theirs.
 constexpr double kMarkerFit = 0.4, kMarkerCentre = 0.2;
-std::optional<cv::Rect> own_marker(const std::vector<Detection>& dets, std::size_t i, std::size_t first,
-                                   const std::vector<cv::Rect>& markers, double share) {
-  if (share <= 0) return std::nullopt;
-  const cv::Rect& box = dets[i].box;
-  std::optional<cv::Rect> best;
-  for (const cv::Rect& m : markers) {
-    const cv::Point c(m.x + m.width / 2, m.y + m.height / 2);
-    if (!box.contains(c) || c.y > box.y + box.height / 2) continue;
-    if (std::abs(m.x + m.width / 2.0 - (box.x + box.width / 2.0)) > kMarkerCentre * box.width) continue;
-    if (std::abs(m.width / share - box.width) > kMarkerFit * box.width) continue;
-    bool hidden = false;
-    for (std::size_t k = first; k < dets.size(); ++k) {
-      hidden = hidden || (k != i && in_front_of(dets[k], dets[i]) && dets[k].box.contains(c));
+std::vector<std::optional<cv::Rect>> own_markers(const std::vector<Detection>& dets, std::size_t first,
+                                                 const std::vector<cv::Rect>& markers, double share) {
+  std::vector<std::optional<cv::Rect>> own(dets.size() - first);
+  if (share <= 0) return own;
+  std::vector<std::size_t> front_first;
+  for (std::size_t i = first; i < dets.size(); ++i) front_first.push_back(i);
+  std::stable_sort(front_first.begin(), front_first.end(),
+                   [&](std::size_t a, std::size_t b) { return in_front_of(dets[a], dets[b]); });
+  for (const std::size_t i : front_first) {
+    const cv::Rect& box = dets[i].box;
+    std::optional<cv::Rect>& best = own[i - first];
+    for (const cv::Rect& m : markers) {
+      const cv::Point c(m.x + m.width / 2, m.y + m.height / 2);
+      if (!box.contains(c) || c.y > box.y + box.height / 2) continue;
+      if (std::abs(m.x + m.width / 2.0 - (box.x + box.width / 2.0)) > kMarkerCentre * box.width) continue;
+      if (std::abs(m.width / share - box.width) > kMarkerFit * box.width) continue;
+      bool hidden = false;
+      for (std::size_t k = first; k < dets.size() && !hidden; ++k) {
+        if (k == i || !in_front_of(dets[k], dets[i]) || !dets[k].box.contains(c)) continue;
+        const std::optional<cv::Rect>& theirs = own[k - first];
+        hidden = !theirs || !(*theirs & m).empty() || theirs->y <= m.br().y;
+      }
+      if (!hidden && (!best || m.br().y > best->br().y)) best = m;
     }
-    if (!hidden && (!best || m.br().y > best->br().y)) best = m;
   }
-  return best;
+  return own;
 }
 
 // Each detection's team: from its marker where one is found on it
-// (own_marker, read alone: a goal of the other colour behind the robot,
+// (own_markers, read alone: a goal of the other colour behind the robot,
 // round its top face, or a robot behind in one box with it, had been read
 // from its window; first held-out set, 660 lux: 98.59 -> 100 % of robots
 // with the right team), else from its window (`windows[i]` for detection
@@ -232,9 +246,11 @@ void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vecto
                 std::vector<Detection>& dets, std::size_t first, const std::vector<cv::Rect>& marker_boxes, double share) {
   const cv::Size reader(TeamClassifier::kReaderPx, TeamClassifier::kReaderPx);
   const cv::Rect image({0, 0}, bgr.size());
+  const auto own = team.kind() == TeamFeatures::kMarker ? own_markers(dets, first, marker_boxes, share)
+                                                        : std::vector<std::optional<cv::Rect>>(dets.size() - first);
   for (std::size_t i = first; i < dets.size(); ++i) {
     const cv::Rect& w = windows[i - first];
-    const auto marker = team.kind() == TeamFeatures::kMarker ? own_marker(dets, i, first, marker_boxes, share) : std::nullopt;
+    const auto& marker = own[i - first];
     if (marker) {
       dets[i].team = team.classify_marker(bgr(*marker & image));
       continue;
