@@ -432,5 +432,23 @@ TEST(Detector, AMarkerAboveTheOwnMarkerOfTheRobotInFrontIsTheOneBehinds) {
   EXPECT_EQ(robots, 2);
 }
 
+// A blue robot behind the yellow side wall of a goal (second held-out set,
+// seed 991, image 864, 570 lux): the wall hides its top face's far rim, so
+// its box's top cuts its marker, whose centre lies just above the box. The
+// marker is still its own, and gives its team, not the wall's colour.
+TEST(Detector, AMarkerCutByTheBoxTopIsTheRobotsOwn) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const DatasetImage d = dataset_image(991, 864, 570);
+  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+  const auto behind = std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) {
+    return sim::is_robot(o.kind) && o.box.x > 400 && o.visible_fraction >= 0.5;  // the other is at x 185
+  });
+  ASSERT_NE(behind, d.frame.objects.end());
+  ASSERT_EQ(behind->team, sim::Team::kBlue);
+  const auto it = std::find_if(found.begin(), found.end(), [&](const Detection& x) { return eval::iou(x.box, behind->box) >= 0.5; });
+  ASSERT_NE(it, found.end());
+  EXPECT_EQ(it->team, "blue");
+}
+
 }  // namespace
 }  // namespace percept::vision

@@ -195,10 +195,14 @@ void trim_robots_behind(const cv::Mat& grey, std::vector<Detection>& dets, std::
 
 // The marker (of `markers`, marker_regions) on each robot of detections
 // [first, end), per detection from `first` (nullopt: none): of the markers
-// whose centre lies in the upper half of its box, within kMarkerCentre of
-// the box's width from its middle and whose width, grown by 1 / `share`,
-// is within kMarkerFit of the box's, the lowest (a marker of a robot
-// behind, showing over this one's top face, is higher). A marker inside
+// whose centre lies in the upper half of its box or above it with the
+// marker reaching into the box (a box whose top cuts the marker missed the
+// top face's far rim: second held-out set, 570 lux: 98.15 -> 98.77 % with
+// the right team; a marker wholly above the box is of a robot behind),
+// within kMarkerCentre of the box's width from its middle and whose
+// width, grown by 1 / `share`, is within kMarkerFit of the box's, the
+// lowest (a marker of a robot behind, showing over this one's top face,
+// is higher). A marker inside
 // the box of a robot in front (lower in the image) is not this one's,
 // unless that robot has its own marker lower down and apart from it: a
 // robot has one marker, and the one behind shows its own over the front
@@ -218,7 +222,7 @@ std::vector<std::optional<cv::Rect>> own_markers(const std::vector<Detection>& d
     std::optional<cv::Rect>& best = own[i - first];
     for (const cv::Rect& m : markers) {
       const cv::Point c(m.x + m.width / 2, m.y + m.height / 2);
-      if (!box.contains(c) || c.y > box.y + box.height / 2) continue;
+      if (c.x < box.x || c.x >= box.br().x || m.br().y <= box.y || c.y > box.y + box.height / 2) continue;
       if (std::abs(m.x + m.width / 2.0 - (box.x + box.width / 2.0)) > kMarkerCentre * box.width) continue;
       if (std::abs(m.width / share - box.width) > kMarkerFit * box.width) continue;
       bool hidden = false;
