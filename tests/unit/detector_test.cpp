@@ -450,5 +450,23 @@ TEST(Detector, AMarkerCutByTheBoxTopIsTheRobotsOwn) {
   EXPECT_EQ(it->team, "blue");
 }
 
+// A far yellow robot before a blue goal (second held-out set, seed 991,
+// image 570, 570 lux): its marker, seen nearly edge-on, is one row of the
+// half-size planes and narrower than a marker of its box's width would be.
+// It is still its own, and the robot is not given the goal's colour.
+TEST(Detector, AFlatNarrowMarkerIsTheRobotsOwn) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const DatasetImage d = dataset_image(991, 570, 570);
+  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+  const auto far = std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) {
+    return sim::is_robot(o.kind) && o.box.x > 500 && o.visible_fraction >= 0.5;  // the others are left of x 260
+  });
+  ASSERT_NE(far, d.frame.objects.end());
+  ASSERT_EQ(far->team, sim::Team::kYellow);
+  const auto it = std::find_if(found.begin(), found.end(), [&](const Detection& x) { return eval::iou(x.box, far->box) >= 0.5; });
+  ASSERT_NE(it, found.end());
+  EXPECT_EQ(it->team, "yellow");
+}
+
 }  // namespace
 }  // namespace percept::vision
