@@ -468,5 +468,23 @@ TEST(Detector, AFlatNarrowMarkerIsTheRobotsOwn) {
   EXPECT_EQ(it->team, "yellow");
 }
 
+// A blue robot seen close behind a yellow goal's side wall, its marker out
+// of view above the image (second held-out set, seed 991, image 95, 970
+// lux): the wall, a yellow stripe down its body, is no marker
+// (paint_walls); the robot's team is unknown, not yellow.
+TEST(Detector, AGoalsWallBeforeARobotIsNotItsMarker) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const DatasetImage d = dataset_image(991, 95, 970);
+  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+  const auto robot = std::find_if(d.frame.objects.begin(), d.frame.objects.end(),
+                                  [](const auto& o) { return sim::is_robot(o.kind) && o.visible_fraction >= 0.5; });
+  ASSERT_NE(robot, d.frame.objects.end());
+  ASSERT_EQ(robot->team, sim::Team::kBlue);
+  ASSERT_EQ(robot->marker_pixels, 0) << "its marker is out of view";
+  const auto it = std::find_if(found.begin(), found.end(), [&](const Detection& x) { return eval::iou(x.box, robot->box) >= 0.5; });
+  ASSERT_NE(it, found.end());
+  EXPECT_EQ(it->team, "");
+}
+
 }  // namespace
 }  // namespace percept::vision
