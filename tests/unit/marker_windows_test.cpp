@@ -57,6 +57,17 @@ TEST(MarkerWindows, FindsAMarkerOnARobotsTopFaceOnly) {
   EXPECT_NEAR(blue[0].x, 180, 2);
   EXPECT_LE(blue[0].height, 20);
 
+  Planes joined;  // a yellow marker touching a yellow goal's side wall before the robot: one region
+  joined.robot_top({200, 150}, {20, 8});
+  const cv::Rect side(216, 100, 12, 110);
+  joined.grey(side).setTo(150);
+  joined.cb(side).setTo(70);
+  const auto split = marker_regions(joined.cb, joined.grey);
+  ASSERT_EQ(split.size(), 1u) << "the marker, apart from the wall";
+  EXPECT_NEAR(split[0].x, 180, 2);
+  EXPECT_LE(split[0].br().x, side.x + 2);
+  EXPECT_LE(split[0].height, 20);
+
   Planes cut;  // cut by the image's left edge: of no known width
   cut.robot_top({10, 150}, {20, 8});
   EXPECT_TRUE(marker_regions(cut.cb, cut.grey).empty());

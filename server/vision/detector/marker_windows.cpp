@@ -27,6 +27,44 @@ std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
   bool have_grey = false;  // made on first use: most frames hold no marker candidate
   cv::absdiff(c, cv::Scalar::all(128), off);
   std::vector<cv::Rect> out;
+  int label = 0;
+  const auto is_marker = [&](int l, const cv::Rect& b, int area) {
+    if (area < kMinArea || b.width < b.height) return false;
+    // One cut by the image's edge is of no known width.
+    if (b.x == 0 || b.y == 0 || b.br().x == small.width || b.br().y == small.height) return false;
+    if (!have_grey) area_resize(grey, g, small);
+    have_grey = true;
+    const cv::Rect near = ring_around(mask, l, b, around);
+    // The ring's neutral pixels, most of it, are a face: grey enough.
+    cv::compare(off(near), kMaxFaceChroma, neutral, cv::CMP_LT);
+    neutral &= around;
+    const int ring = cv::countNonZero(around), face = cv::countNonZero(neutral);
+    return ring > 0 && face * 2 >= ring && cv::mean(g(near), neutral)[0] < kMaxFaceGrey;
+  };
+  // A region that is no marker may be a marker joined to a goal's wall or
+  // post of its colour, before or behind the robot: the wall is tall, the
+  // marker flat, so the region's columns at least half its height tall are
+  // the wall's. Without them, each piece left is tried as a marker.
+  const auto split_walls = [&](int l, const cv::Rect& b) {
+    thread_local cv::Mat piece, labels, stats, centroids;
+    cv::compare(mask(b), l, piece, cv::CMP_EQ);
+    int walls = 0;
+    for (int x = 0; x < b.width; ++x) {
+      if (cv::countNonZero(piece.col(x)) * 2 < b.height) continue;
+      piece.col(x).setTo(0);
+      ++walls;
+    }
+    if (walls == 0 || walls == b.width) return;
+    const int n = cv::connectedComponentsWithStats(piece, labels, stats, centroids, 8, CV_32S);
+    for (int i = 1; i < n && label < 254; ++i) {
+      const cv::Rect p(b.x + stats.at<int>(i, cv::CC_STAT_LEFT), b.y + stats.at<int>(i, cv::CC_STAT_TOP),
+                       stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+      mask(b).setTo(++label, labels == i);
+      if (is_marker(label, p, stats.at<int>(i, cv::CC_STAT_AREA))) {
+        out.emplace_back(p.x * kFactor, p.y * kFactor, p.width * kFactor, p.height * kFactor);
+      }
+    }
+  };
   // Blue (above neutral) and yellow (below) apart: a marker of one colour
   // beside a goal's post of the other is a region of its own.
   for (const bool above : {true, false}) {
@@ -35,7 +73,7 @@ std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
     // own (1..254): a frame has a few colourful regions, and finding and
     // filling them costs a fraction of labelling the whole plane
     // (cv::connectedComponentsWithStats: 0.4 ms).
-    int label = 0;
+    label = 0;
     for (int y = 0; y < small.height && label < 254; ++y) {
       const std::uint8_t* row = mask.ptr<std::uint8_t>(y);
       for (int x = 0; label < 254; ++x) {
@@ -44,18 +82,11 @@ std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
         x = static_cast<int>(static_cast<const std::uint8_t*>(next) - row);
         cv::Rect b;
         const int area = cv::floodFill(mask, {x, y}, ++label, &b, 0, 0, 8);
-        if (area < kMinArea || b.width < b.height) continue;
-        // One cut by the image's edge is of no known width.
-        if (b.x == 0 || b.y == 0 || b.br().x == small.width || b.br().y == small.height) continue;
-        if (!have_grey) area_resize(grey, g, small);
-        have_grey = true;
-        const cv::Rect near = ring_around(mask, label, b, around);
-        // The ring's neutral pixels, most of it, are a face: grey enough.
-        cv::compare(off(near), kMaxFaceChroma, neutral, cv::CMP_LT);
-        neutral &= around;
-        const int ring = cv::countNonZero(around), face = cv::countNonZero(neutral);
-        if (ring == 0 || face * 2 < ring || cv::mean(g(near), neutral)[0] >= kMaxFaceGrey) continue;
-        out.emplace_back(b.x * kFactor, b.y * kFactor, b.width * kFactor, b.height * kFactor);
+        if (is_marker(label, b, area)) {
+          out.emplace_back(b.x * kFactor, b.y * kFactor, b.width * kFactor, b.height * kFactor);
+        } else {
+          split_walls(label, b);
+        }
       }
     }
   }
