@@ -246,32 +246,6 @@ std::vector<std::optional<cv::Rect>> own_markers(const std::vector<Detection>& d
   return own;
 }
 
-// A robot's colour window `pixels` (BGR, its own), with the regions of a
-// strong colour (colour_mask, in its Cb) that are taller than wide and
-// reach below row `middle` (the middle of the robot's box) painted in
-// TeamClassifier::kBodyGrey: those are a goal's side wall or post in front
-// of the robot or beside it, not its marker, a flat ellipse on its top
-// face (marker_regions asks markers to be wider than tall). Second
-// held-out set: two robots whose marker was out of view had been given the
-// colour of a goal's wall before them; with the right team 98.71 ->
-// 98.91 %, the first set unchanged. (Every such region reaching below the
-// middle, wider ones too: the first set lost three robots' teams, their
-// markers joined to a goal behind.)
-void paint_walls(cv::Mat& pixels, int middle) {
-  cv::Mat ycc, cb, mask, labels, stats, centroids;
-  cv::cvtColor(pixels, ycc, cv::COLOR_BGR2YCrCb);
-  cv::extractChannel(ycc, cb, 2);
-  for (const bool above : {true, false}) {
-    colour_mask(cb, above, mask);
-    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-    for (int r = 1; r < n; ++r) {
-      const int top = stats.at<int>(r, cv::CC_STAT_TOP), height = stats.at<int>(r, cv::CC_STAT_HEIGHT);
-      if (top + height <= middle || height <= stats.at<int>(r, cv::CC_STAT_WIDTH)) continue;
-      pixels.setTo(cv::Scalar::all(TeamClassifier::kBodyGrey), labels == r);
-    }
-  }
-}
-
 // Each detection's team: from its marker where one is found on it
 // (own_markers, read alone: a goal of the other colour behind the robot,
 // round its top face, or a robot behind in one box with it, had been read
@@ -280,8 +254,8 @@ void paint_walls(cv::Mat& pixels, int middle) {
 // first + i). For robots (the colour of their marker), a robot in front
 // of this one (lower in the image: nearer, on the floor) may show its own
 // marker inside this one's window, over the columns of its body: its box
-// is painted over in TeamClassifier::kBodyGrey before the window is read,
-// and so are goals' walls before it (paint_walls).
+// is painted over in TeamClassifier::kBodyGrey before the window is read
+// (goals' walls before it are painted out by the classifier itself).
 void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vector<cv::Rect>& windows,
                 std::vector<Detection>& dets, std::size_t first, const std::vector<cv::Rect>& marker_boxes, double share) {
   const cv::Size reader(TeamClassifier::kReaderPx, TeamClassifier::kReaderPx);
@@ -296,18 +270,18 @@ void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vecto
       continue;
     }
     cv::Mat pixels = shrunk_window(bgr, w, reader);
-    if (team.kind() == TeamFeatures::kMarker) {
-      pixels = pixels.clone();  // painted: not the frame's own pixels
+    bool painted = false;
+    const bool markers = team.kind() == TeamFeatures::kMarker;
+    for (std::size_t k = first; markers && k < dets.size(); ++k) {
+      const cv::Rect hides = past_edges(dets[k].box, image, w) & w;
+      if (k == i || !in_front_of(dets[k], dets[i]) || hides.empty()) continue;
+      if (!painted) pixels = pixels.clone();  // not the frame's own pixels
+      painted = true;
       const double sx = static_cast<double>(pixels.cols) / w.width, sy = static_cast<double>(pixels.rows) / w.height;
-      for (std::size_t k = first; k < dets.size(); ++k) {
-        const cv::Rect hides = past_edges(dets[k].box, image, w) & w;
-        if (k == i || !in_front_of(dets[k], dets[i]) || hides.empty()) continue;
-        const cv::Rect in_window(cv::Point(static_cast<int>((hides.x - w.x) * sx), static_cast<int>((hides.y - w.y) * sy)),
-                                 cv::Point(static_cast<int>(std::ceil((hides.br().x - w.x) * sx)),
-                                           static_cast<int>(std::ceil((hides.br().y - w.y) * sy))));
-        pixels(in_window & cv::Rect({0, 0}, pixels.size())).setTo(cv::Scalar::all(TeamClassifier::kBodyGrey));
-      }
-      paint_walls(pixels, static_cast<int>((dets[i].box.y + dets[i].box.height / 2.0 - w.y) * sy));
+      const cv::Rect in_window(cv::Point(static_cast<int>((hides.x - w.x) * sx), static_cast<int>((hides.y - w.y) * sy)),
+                               cv::Point(static_cast<int>(std::ceil((hides.br().x - w.x) * sx)),
+                                         static_cast<int>(std::ceil((hides.br().y - w.y) * sy))));
+      pixels(in_window & cv::Rect({0, 0}, pixels.size())).setTo(cv::Scalar::all(TeamClassifier::kBodyGrey));
     }
     dets[i].team = team.classify(pixels);
   }

@@ -15,6 +15,41 @@ namespace percept::vision {
 namespace {
 
 // The pixels where the colour is, in YCrCb.
+// The regions of a strong colour (colour_mask, in Cb) of the YCrCb window
+// `ycc` that are taller than wide and reach below row `middle` (the
+// middle of the robot's box) are painted as body (TeamClassifier::kBodyGrey,
+// neutral): a goal's side wall or post before the robot or beside it, not
+// its marker, a flat ellipse on its top face (marker_regions asks markers
+// to be wider than tall). Second held-out set: two robots whose marker was
+// out of view had been given the colour of a goal's wall before them;
+// with the right team 98.71 -> 98.91 %, the first set unchanged. (Every
+// such region reaching below the middle, wider ones too: the first set
+// lost three robots' teams, their markers joined to a goal behind.)
+void paint_walls(cv::Mat& ycc, int middle) {
+  thread_local cv::Mat cb, mask, labels, stats, centroids;
+  cv::extractChannel(ycc, cb, 2);
+  const int below = std::clamp(middle, 0, ycc.rows);
+  for (const bool above : {true, false}) {
+    colour_mask(cb, above, mask);
+    // Most windows show no colour below the middle (their marker, if any,
+    // lies above it): no labelling then.
+    if (below == ycc.rows || cv::countNonZero(mask.rowRange(below, ycc.rows)) == 0) continue;
+    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+    for (int r = 1; r < n; ++r) {
+      const cv::Rect b(stats.at<int>(r, cv::CC_STAT_LEFT), stats.at<int>(r, cv::CC_STAT_TOP), stats.at<int>(r, cv::CC_STAT_WIDTH),
+                       stats.at<int>(r, cv::CC_STAT_HEIGHT));
+      if (b.br().y <= middle || b.height <= b.width) continue;
+      for (int y = b.y; y < b.br().y; ++y) {
+        const int* label = labels.ptr<int>(y);
+        auto* px = ycc.ptr<cv::Vec3b>(y);
+        for (int x = b.x; x < b.br().x; ++x) {
+          if (label[x] == r) px[x] = cv::Vec3b(TeamClassifier::kBodyGrey, 128, 128);
+        }
+      }
+    }
+  }
+}
+
 std::vector<cv::Vec3b> colour_region(const cv::Mat& bgr, TeamFeatures kind, double margin) {
   std::vector<cv::Vec3b> out;
   if (kind == TeamFeatures::kObject) {
@@ -41,6 +76,8 @@ std::vector<cv::Vec3b> colour_region(const cv::Mat& bgr, TeamFeatures kind, doub
   cv::Mat w, ycc, y, dark;
   area_resize(bgr, w, {kSide, kSide});
   cv::cvtColor(w, ycc, cv::COLOR_BGR2YCrCb);
+  const cv::Rect box = object_box({0, 0, kSide, kSide}, margin);
+  paint_walls(ycc, box.y + box.height / 2);
   cv::extractChannel(ycc, y, 0);
   cv::threshold(y, dark, 0, 1, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
   // The body is grey too (a blue goal behind, dark in Y as well, is not).
@@ -50,7 +87,6 @@ std::vector<cv::Vec3b> colour_region(const cv::Mat& bgr, TeamFeatures kind, doub
       if (!body_grey(p[1], p[2])) dark.at<std::uint8_t>(r, c) = 0;
     }
   }
-  const cv::Rect box = object_box({0, 0, kSide, kSide}, margin);
   const int lower = box.y + box.height / 2, bottom = std::min(kSide, box.y + box.height);
   for (int c = std::max(0, box.x); c < std::min(kSide, box.x + box.width); ++c) {
     int count = 0;
