@@ -15,6 +15,7 @@ namespace {
 
 constexpr int kFactor = 2;      // image px per plane px read
 constexpr int kMinArea = 3;     // plane px: a marker 12 image px in view or more
+constexpr int kMinWallRows = 4;  // plane px: a wall twice a flat marker's height or more
 
 }  // namespace
 
@@ -46,15 +47,24 @@ std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
   // marker flat, so the region's columns at least half its height tall are
   // the wall's. Without them, each piece left is tried as a marker.
   const auto split_walls = [&](int l, const cv::Rect& b) {
-    thread_local cv::Mat piece, labels, stats, centroids;
+    if (b.height < kMinWallRows) return;
+    thread_local cv::Mat piece, columns, labels, stats, centroids;
     cv::compare(mask(b), l, piece, cv::CMP_EQ);
+    cv::reduce(piece, columns, 0, cv::REDUCE_SUM, CV_32S);  // 255 a pixel
+    thread_local std::vector<bool> wall;
+    wall.assign(static_cast<std::size_t>(b.width), false);
     int walls = 0;
     for (int x = 0; x < b.width; ++x) {
-      if (cv::countNonZero(piece.col(x)) * 2 < b.height) continue;
-      piece.col(x).setTo(0);
-      ++walls;
+      wall[static_cast<std::size_t>(x)] = columns.at<int>(0, x) / 255 * 2 >= b.height;
+      walls += wall[static_cast<std::size_t>(x)];
     }
     if (walls == 0 || walls == b.width) return;
+    for (int y = 0; y < piece.rows; ++y) {
+      std::uint8_t* row = piece.ptr<std::uint8_t>(y);
+      for (int x = 0; x < b.width; ++x) {
+        if (wall[static_cast<std::size_t>(x)]) row[x] = 0;
+      }
+    }
     const int n = cv::connectedComponentsWithStats(piece, labels, stats, centroids, 8, CV_32S);
     for (int i = 1; i < n && label < 254; ++i) {
       const cv::Rect p(b.x + stats.at<int>(i, cv::CC_STAT_LEFT), b.y + stats.at<int>(i, cv::CC_STAT_TOP),
