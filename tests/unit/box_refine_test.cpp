@@ -321,6 +321,15 @@ TEST(DropGoalsOnRobots, AGoalMostlyInsideARobotsBoxGoes) {
   e[1].box.x -= 1;
   drop_goals_on_robots(e);
   EXPECT_EQ(e.size(), 1u);
+  // Two robots' markers merged into one goal box from one robot to the
+  // other: 76 % of it inside one robot's box or the other's, goes; with
+  // the robots farther apart (20 %), stays.
+  std::vector<Detection> two{det("robot", {0, 0, 220, 200}), det("robot", {280, 0, 220, 200}), det("goal", {100, 10, 250, 20})};
+  drop_goals_on_robots(two);
+  EXPECT_EQ(two.size(), 2u);
+  std::vector<Detection> apart{det("robot", {0, 0, 150, 200}), det("robot", {350, 0, 200, 200}), det("goal", {100, 10, 250, 20})};
+  drop_goals_on_robots(apart);
+  EXPECT_EQ(apart.size(), 3u);
 }
 
 TEST(DropRobotsInsideFront, ARobotsBoxInsideTheBoxOfOneInFrontIsAPartOfIt) {

@@ -345,9 +345,15 @@ void drop_goals_on_robots(std::vector<Detection>& dets) {
   std::vector<bool> drop(dets.size(), false);
   for (std::size_t i = 0; i < dets.size(); ++i) {
     if (dets[i].cls != "goal") continue;
+    const cv::Rect& goal = dets[i].box;
+    thread_local cv::Mat covered;  // of the goal's box, by robots' boxes
+    covered.create(goal.size(), CV_8UC1);
+    covered.setTo(0);
     for (const Detection& r : dets) {
-      if (r.cls == "robot" && (dets[i].box & r.box).area() >= kInsideRobot * dets[i].box.area()) drop[i] = true;
+      const cv::Rect in = (r.box & goal) - goal.tl();
+      if (r.cls == "robot" && !in.empty()) covered(in).setTo(1);
     }
+    drop[i] = cv::countNonZero(covered) >= kInsideRobot * goal.area();
   }
   erase_marked(dets, drop);
 }

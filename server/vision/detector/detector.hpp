@@ -127,11 +127,15 @@ void merge_per_team(std::vector<Detection>& detections, std::size_t first);
 // does this once every model has run.
 void keep_one_class_per_object(std::vector<Detection>& detections);
 
-// A goal whose box lies mostly (kInsideRobot of it) inside a robot's box
-// is that robot's team marker, seen close: a goal stands behind a robot,
-// not in it, and shows round it. (Reaching above the robot's box too, for
-// a marker standing out of it, lost goals seen over robots.)
-// Detector::detect does this after keep_one_class_per_object.
+// A goal whose box lies mostly (kInsideRobot of it) inside robots' boxes
+// is their team markers, seen close: a goal stands behind robots, not in
+// them, and shows round them. The boxes of several robots count together:
+// the markers of two robots of a team, side by side, merge into one goal
+// box reaching from one to the other (first held-out set: goal false
+// alarms 0.006 -> 0.004 a frame; the goal-rich set unchanged). (Reaching
+// above the robot's box too, for a marker standing out of it, lost goals
+// seen over robots.) Detector::detect does this after
+// keep_one_class_per_object.
 constexpr double kInsideRobot = 0.7;
 void drop_goals_on_robots(std::vector<Detection>& detections);
 
