@@ -85,6 +85,22 @@ TEST(RefineBlob, NothingBrightOrSomethingElseKeepsTheWindowBox) {
   EXPECT_THROW(parse_refine("blobby"), std::invalid_argument);
 }
 
+TEST(OrangeMiddle, TheBallIsOrangeAYellowPostOrAWhiteLineIsNot) {
+  cv::Mat cr(120, 160, CV_8UC1, cv::Scalar(110));                   // the carpet
+  cv::circle(cr, {40, 60}, 12, cv::Scalar(175), cv::FILLED);           // the ball
+  cr(cv::Rect(100, 20, 10, 80)).setTo(143);                             // a yellow goal's post
+  cr.rowRange(110, 116).setTo(128);                                      // a white line
+  EXPECT_TRUE(orange_middle(cr, {28, 48, 25, 25}));
+  EXPECT_FALSE(orange_middle(cr, {95, 20, 20, 80}));
+  EXPECT_FALSE(orange_middle(cr, {60, 108, 10, 10}));
+  EXPECT_FALSE(orange_middle(cr, {200, 200, 10, 10})) << "outside the plane";
+  // Just above and at kMaxYellowCr.
+  cv::Mat flat(20, 20, CV_8UC1, cv::Scalar(kMaxYellowCr + 1));
+  EXPECT_TRUE(orange_middle(flat, {0, 0, 20, 20}));
+  flat.setTo(kMaxYellowCr);
+  EXPECT_FALSE(orange_middle(flat, {0, 0, 20, 20}));
+}
+
 // A robot behind another, cut by the top edge: its body (grey 35, rows
 // 0..49) shows beside the body in front (grey 40, rows 20..119, columns
 // 60..139), and the two join in grey, so its dark box ran on to row 119.

@@ -55,6 +55,26 @@ void expect_found_only_from_its_edge_region(const Detector& detector, const Data
   EXPECT_GE(stats[0].edge_candidates, 1);
 }
 
+// A yellow goal's post at the image's right edge (second held-out set,
+// seed 991, image 158, 780 lux) is brighter in Cr than the carpet, and the
+// ball SVM took a window on it; the box's middle is yellow, not orange
+// (orange_middle), so only the ball is found.
+TEST(Detector, AYellowPostIsNoBall) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"ball"});
+  const DatasetImage d = dataset_image(991, 158, 780);
+  std::vector<cv::Rect> balls;
+  for (const auto& o : d.frame.objects) {
+    if (o.kind == sim::Kind::kBall) balls.push_back(o.box);
+  }
+  ASSERT_FALSE(balls.empty());
+  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+  ASSERT_FALSE(found.empty());
+  for (const Detection& x : found) {
+    EXPECT_TRUE(std::any_of(balls.begin(), balls.end(), [&](const cv::Rect& b) { return eval::iou(x.box, b) >= 0.5; }))
+        << x.box << " is no ball";
+  }
+}
+
 // The shipped ball model on a rendered frame: a ball 60 cm ahead.
 TEST(Detector, MinConfidenceDropsTheLessSureDetectionsOnly) {
   const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"ball"});

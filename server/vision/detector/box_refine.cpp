@@ -22,11 +22,6 @@ constexpr double kMinChroma = 30;  // off neutral (128), for refine_colour: see 
 // it comes to about 30 off, and grew over the whole carpet. Yellow goals
 // are 47-66 off.
 constexpr double kMinChromaBelow = 40;
-// Orange lies below neutral in Cb as yellow does, but far higher in Cr:
-// regions of the yellow goals average Cr 142-143 at every illumination
-// (99 % of their pixels at most 149), the field's orange obstacles 154-157
-// and the ball 170 or more.
-constexpr double kMaxYellowCr = 150;
 
 // Connected component i's box, from cv::connectedComponentsWithStats.
 cv::Rect component_box(const cv::Mat& stats, int i) {
@@ -133,6 +128,13 @@ cv::Rect trim_behind(const cv::Mat& grey, const cv::Rect& box, const std::vector
     return height < kMinTrim * box.height ? cv::Rect(box.x, box.y, box.width, height) : box;
   }
   return box;
+}
+
+bool orange_middle(const cv::Mat& cr, const cv::Rect& box) {
+  const cv::Rect middle = cv::Rect(box.x + box.width / 4, box.y + box.height / 4, std::max(1, box.width / 2),
+                                   std::max(1, box.height / 2)) &
+                          cv::Rect({0, 0}, cr.size());
+  return !middle.empty() && cv::mean(cr(middle))[0] > kMaxYellowCr;
 }
 
 std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window, const cv::Mat& grey, const cv::Mat& red) {

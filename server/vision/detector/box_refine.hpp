@@ -27,6 +27,20 @@ Refine parse_refine(const std::string& name);
 // `dark`: the dark region instead (robots' bodies in grey).
 std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box, bool dark = false);
 
+// Orange lies below neutral in Cb as yellow does, but far higher in Cr:
+// regions of the yellow goals average Cr 142-143 at every illumination
+// (99 % of their pixels at most 149), the field's orange obstacles 154-157
+// and the ball 170 or more.
+constexpr double kMaxYellowCr = 150;
+
+// Whether the middle of `box` (its central half each way) in the Cr plane
+// `cr` averages above kMaxYellowCr: orange or redder. A ball's box
+// (refined in Cr, where the ball is bright) that is not lies on a yellow
+// goal's post or a white line, brighter in Cr than the green carpet too
+// (second held-out set: ball false alarms 0.006 -> 0.002 a frame, first
+// 0.002 -> 0.001; no ball lost, at 140 or 155 either).
+bool orange_middle(const cv::Mat& cr, const cv::Rect& box);
+
 // The box of a robot seen behind others, `box` (its dark_blob box), with
 // its bottom where its own body ends: in grey its body joins theirs, and
 // the box ran on down into the body in front (first held-out set: six of

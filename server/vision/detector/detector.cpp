@@ -289,16 +289,20 @@ void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vecto
 
 // The box of a candidate window `window` of model `m`: its object box in
 // the image, refined by the model's refinement (box_refine.hpp); nullopt
-// when it is empty, or when colour refinement finds no colour there (a
-// false alarm).
+// when it is empty, when colour refinement finds no colour there, or when
+// a blob in Cr is not orange (a false alarm).
 std::optional<cv::Rect> refined_box(const ClassModel& m, const cv::Rect& window, const cv::Rect& image, const cv::Mat& channel,
                                     FrameChannels& channels) {
   const cv::Rect box = object_box(window, m.info.margin) & image;
   if (box.empty()) return std::nullopt;
   switch (m.info.refine) {
-    case Refine::kBlob:
+    case Refine::kBlob: {  // a bright blob: in Cr (the ball), an orange one (orange_middle)
+      const cv::Rect blob = refine_blob(channel, window, box).value_or(box);
+      if (m.info.channel == Channel::kCr && !orange_middle(channel, blob)) return std::nullopt;
+      return blob;
+    }
     case Refine::kDarkBlob:
-      return refine_blob(channel, window, box, m.info.refine == Refine::kDarkBlob).value_or(box);
+      return refine_blob(channel, window, box, true).value_or(box);
     case Refine::kColour:
       return refine_colour(channel, window, channels.get(Channel::kGrey), channels.get(Channel::kCr));
     case Refine::kNone:
