@@ -39,6 +39,67 @@ const sim::ObjectTruth* first_of(const sim::RenderedFrame& frame, sim::Kind kind
   return it == frame.objects.end() ? nullptr : &*it;
 }
 
+// The first robot of the frame at least half in view that `pick` takes,
+// or nullptr.
+template <class Pick>
+const sim::ObjectTruth* robot_in_view(const sim::RenderedFrame& frame, Pick pick) {
+  const auto it = std::find_if(frame.objects.begin(), frame.objects.end(),
+                               [&](const auto& o) { return sim::is_robot(o.kind) && o.visible_fraction >= 0.5 && pick(o); });
+  return it == frame.objects.end() ? nullptr : &*it;
+}
+
+// The boxes of the frame's objects that `pick` takes.
+template <class Pick>
+std::vector<cv::Rect> boxes_of(const sim::RenderedFrame& frame, Pick pick) {
+  std::vector<cv::Rect> out;
+  for (const auto& o : frame.objects) {
+    if (pick(o)) out.push_back(o.box);
+  }
+  return out;
+}
+const auto a_robot = [](const sim::ObjectTruth& o) { return sim::is_robot(o.kind); };
+
+// The detection of `found` on `box` (IoU >= 0.5), or nullptr.
+const Detection* detection_on(const std::vector<Detection>& found, const cv::Rect& box) {
+  const auto it = std::find_if(found.begin(), found.end(), [&](const Detection& x) { return eval::iou(x.box, box) >= 0.5; });
+  return it == found.end() ? nullptr : &*it;
+}
+
+// The robot `pick` takes (robot_in_view) of image `index` of the dataset
+// of seed `seed`, at `lux`, is of team `truth`, and the shipped robot model
+// finds it and reports `reported` as its team ("": unknown).
+template <class Pick>
+void expect_robot_team(std::uint64_t seed, std::uint64_t index, double lux, Pick pick, sim::Team truth,
+                       const std::string& reported) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const DatasetImage d = dataset_image(seed, index, lux);
+  const auto* robot = robot_in_view(d.frame, pick);
+  ASSERT_NE(robot, nullptr);
+  ASSERT_EQ(robot->team, truth);
+  const Detection* it = detection_on(detector.detect(d.frame.image, DetectOptions{}, &d.pose), robot->box);
+  ASSERT_NE(it, nullptr) << robot->box;
+  EXPECT_EQ(it->team, reported) << robot->box;
+}
+
+// How many of the robots at least half in view that `pick` takes, of
+// image `index` of the dataset of seed `seed` at `lux`, the shipped robot
+// model finds with their own team (each miss or wrong team fails too).
+template <class Pick>
+int robots_found_with_their_team(std::uint64_t seed, std::uint64_t index, double lux, Pick pick) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const DatasetImage d = dataset_image(seed, index, lux);
+  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+  int right = 0;
+  for (const auto& o : d.frame.objects) {
+    if (!a_robot(o) || o.visible_fraction < 0.5 || !pick(o)) continue;
+    const Detection* it = detection_on(found, o.box);
+    const std::string team = o.team == sim::Team::kYellow ? "yellow" : "blue";
+    EXPECT_TRUE(it && it->team == team) << o.box << ": " << (it ? "team " + it->team : "not found") << ", not " << team;
+    right += it && it->team == team;
+  }
+  return right;
+}
+
 // `truth` is found (IoU >= 0.5) with the candidates from regions at the
 // image's edge, and not without them.
 void expect_found_only_from_its_edge_region(const Detector& detector, const DatasetImage& d, const cv::Rect& truth) {
@@ -62,10 +123,7 @@ void expect_found_only_from_its_edge_region(const Detector& detector, const Data
 TEST(Detector, AYellowPostIsNoBall) {
   const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"ball"});
   const DatasetImage d = dataset_image(991, 158, 780);
-  std::vector<cv::Rect> balls;
-  for (const auto& o : d.frame.objects) {
-    if (o.kind == sim::Kind::kBall) balls.push_back(o.box);
-  }
+  const std::vector<cv::Rect> balls = boxes_of(d.frame, [](const auto& o) { return o.kind == sim::Kind::kBall; });
   ASSERT_FALSE(balls.empty());
   const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
   ASSERT_FALSE(found.empty());
@@ -330,15 +388,11 @@ TEST(Detector, ABoxShortForWhereItStandsIsAPart) {
 TEST(Detector, ARobotHalfHiddenIsFoundWholeNotByAWindowOnItsPart) {
   const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
   const DatasetImage d = dataset_image(991, 876, 570);
-  std::vector<cv::Rect> robots;
-  for (const auto& o : d.frame.objects) {
-    if (sim::is_robot(o.kind)) robots.push_back(o.box);
-  }
+  const std::vector<cv::Rect> robots = boxes_of(d.frame, a_robot);
   ASSERT_EQ(robots.size(), 2u);
   const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
   for (const cv::Rect& robot : robots) {
-    EXPECT_TRUE(std::any_of(found.begin(), found.end(), [&](const Detection& x) { return eval::iou(x.box, robot) >= 0.5; }))
-        << robot;
+    EXPECT_NE(detection_on(found, robot), nullptr) << robot;
   }
   EXPECT_EQ(found.size(), 2u);
 }
@@ -350,10 +404,7 @@ TEST(Detector, ARobotHalfHiddenIsFoundWholeNotByAWindowOnItsPart) {
 TEST(Detector, ARobotBehindAnotherIsBoxedByItsOwnBodyNotTheOneInFront) {
   const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
   const DatasetImage d = dataset_image(777, 877, 660);
-  std::vector<cv::Rect> robots;
-  for (const auto& o : d.frame.objects) {
-    if (sim::is_robot(o.kind)) robots.push_back(o.box);
-  }
+  const std::vector<cv::Rect> robots = boxes_of(d.frame, a_robot);
   const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
   ASSERT_GE(found.size(), 2u);
   for (const Detection& x : found) {
@@ -419,18 +470,8 @@ TEST(Detector, AMarkerReadAloneGivesItsRobotsTeam) {
 // (first held-out set, seed 777, image 535, 660 lux): read from its window
 // it was blue; its marker, found on it and read alone, says yellow.
 TEST(Detector, ARobotBeforeAGoalOfTheOtherColourIsReadByItsMarker) {
-  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
-  const DatasetImage d = dataset_image(777, 535, 660);
-  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
-  int yellow = 0;
-  for (const auto& o : d.frame.objects) {
-    if (o.kind != sim::Kind::kTeammate || o.team != sim::Team::kYellow || o.visible_fraction < 0.5) continue;
-    const auto it = std::find_if(found.begin(), found.end(), [&](const Detection& x) { return eval::iou(x.box, o.box) >= 0.5; });
-    ASSERT_NE(it, found.end()) << o.box;
-    EXPECT_EQ(it->team, "yellow") << o.box;
-    ++yellow;
-  }
-  EXPECT_EQ(yellow, 2);
+  const auto yellow_teammate = [](const auto& o) { return o.kind == sim::Kind::kTeammate && o.team == sim::Team::kYellow; };
+  EXPECT_EQ(robots_found_with_their_team(777, 535, 660, yellow_teammate), 2);
 }
 
 // A yellow robot behind a blue one (second held-out set, seed 991, image
@@ -438,18 +479,7 @@ TEST(Detector, ARobotBeforeAGoalOfTheOtherColourIsReadByItsMarker) {
 // blue one's box, which has its own marker lower down. The yellow marker
 // is the robot behind's, and gives its team.
 TEST(Detector, AMarkerAboveTheOwnMarkerOfTheRobotInFrontIsTheOneBehinds) {
-  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
-  const DatasetImage d = dataset_image(991, 614, 780);
-  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
-  int robots = 0;
-  for (const auto& o : d.frame.objects) {
-    if (!sim::is_robot(o.kind) || o.visible_fraction < 0.5) continue;
-    const auto it = std::find_if(found.begin(), found.end(), [&](const Detection& x) { return eval::iou(x.box, o.box) >= 0.5; });
-    ASSERT_NE(it, found.end()) << o.box;
-    EXPECT_EQ(it->team, o.team == sim::Team::kYellow ? "yellow" : "blue") << o.box;
-    ++robots;
-  }
-  EXPECT_EQ(robots, 2);
+  EXPECT_EQ(robots_found_with_their_team(991, 614, 780, [](const auto&) { return true; }), 2);
 }
 
 // A blue robot behind the yellow side wall of a goal (second held-out set,
@@ -457,17 +487,8 @@ TEST(Detector, AMarkerAboveTheOwnMarkerOfTheRobotInFrontIsTheOneBehinds) {
 // its box's top cuts its marker, whose centre lies just above the box. The
 // marker is still its own, and gives its team, not the wall's colour.
 TEST(Detector, AMarkerCutByTheBoxTopIsTheRobotsOwn) {
-  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
-  const DatasetImage d = dataset_image(991, 864, 570);
-  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
-  const auto behind = std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) {
-    return sim::is_robot(o.kind) && o.box.x > 400 && o.visible_fraction >= 0.5;  // the other is at x 185
-  });
-  ASSERT_NE(behind, d.frame.objects.end());
-  ASSERT_EQ(behind->team, sim::Team::kBlue);
-  const auto it = std::find_if(found.begin(), found.end(), [&](const Detection& x) { return eval::iou(x.box, behind->box) >= 0.5; });
-  ASSERT_NE(it, found.end());
-  EXPECT_EQ(it->team, "blue");
+  // The other robot is at x 185.
+  expect_robot_team(991, 864, 570, [](const auto& o) { return o.box.x > 400; }, sim::Team::kBlue, "blue");
 }
 
 // A far yellow robot before a blue goal (second held-out set, seed 991,
@@ -475,17 +496,8 @@ TEST(Detector, AMarkerCutByTheBoxTopIsTheRobotsOwn) {
 // half-size planes and narrower than a marker of its box's width would be.
 // It is still its own, and the robot is not given the goal's colour.
 TEST(Detector, AFlatNarrowMarkerIsTheRobotsOwn) {
-  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
-  const DatasetImage d = dataset_image(991, 570, 570);
-  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
-  const auto far = std::find_if(d.frame.objects.begin(), d.frame.objects.end(), [](const auto& o) {
-    return sim::is_robot(o.kind) && o.box.x > 500 && o.visible_fraction >= 0.5;  // the others are left of x 260
-  });
-  ASSERT_NE(far, d.frame.objects.end());
-  ASSERT_EQ(far->team, sim::Team::kYellow);
-  const auto it = std::find_if(found.begin(), found.end(), [&](const Detection& x) { return eval::iou(x.box, far->box) >= 0.5; });
-  ASSERT_NE(it, found.end());
-  EXPECT_EQ(it->team, "yellow");
+  // The others are left of x 260.
+  expect_robot_team(991, 570, 570, [](const auto& o) { return o.box.x > 500; }, sim::Team::kYellow, "yellow");
 }
 
 // A blue robot seen close behind a yellow goal's side wall, its marker out
@@ -493,17 +505,8 @@ TEST(Detector, AFlatNarrowMarkerIsTheRobotsOwn) {
 // lux): the wall, a yellow stripe down its body, is no marker
 // (paint_walls); the robot's team is unknown, not yellow.
 TEST(Detector, AGoalsWallBeforeARobotIsNotItsMarker) {
-  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
-  const DatasetImage d = dataset_image(991, 95, 970);
-  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
-  const auto robot = std::find_if(d.frame.objects.begin(), d.frame.objects.end(),
-                                  [](const auto& o) { return sim::is_robot(o.kind) && o.visible_fraction >= 0.5; });
-  ASSERT_NE(robot, d.frame.objects.end());
-  ASSERT_EQ(robot->team, sim::Team::kBlue);
-  ASSERT_EQ(robot->marker_pixels, 0) << "its marker is out of view";
-  const auto it = std::find_if(found.begin(), found.end(), [&](const Detection& x) { return eval::iou(x.box, robot->box) >= 0.5; });
-  ASSERT_NE(it, found.end());
-  EXPECT_EQ(it->team, "");
+  // Its marker is out of view (no marker pixel in the image).
+  expect_robot_team(991, 95, 970, [](const auto& o) { return o.marker_pixels == 0; }, sim::Team::kBlue, "");
 }
 
 }  // namespace
