@@ -76,7 +76,8 @@ void expect_robot_team(std::uint64_t seed, std::uint64_t index, double lux, Pick
   const auto* robot = robot_in_view(d.frame, pick);
   ASSERT_NE(robot, nullptr);
   ASSERT_EQ(robot->team, truth);
-  const Detection* it = detection_on(detector.detect(d.frame.image, DetectOptions{}, &d.pose), robot->box);
+  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);  // outlives `it`
+  const Detection* it = detection_on(found, robot->box);
   ASSERT_NE(it, nullptr) << robot->box;
   EXPECT_EQ(it->team, reported) << robot->box;
 }
