@@ -44,8 +44,10 @@ struct Tally {
   // Of the false alarms, those whose box lies mostly (kOnHidden of it)
   // inside the box of an object of the class that nobody must find (a
   // VOC "difficult" one: under half of it in view, or under 8 px tall):
-  // its part in view, boxed. Still false alarms (the truth's box is the
-  // whole object's); counted apart to tell them from detections of nothing.
+  // a part of it in view, boxed. Still false alarms (under IoU 0.5 with
+  // the truth's box, that of all its pixels in view, often in pieces round
+  // an object in front); counted apart to tell them from detections of
+  // nothing.
   long false_alarms_on_hidden = 0;
   std::map<int, std::pair<long, long>> by_height;  // height bucket (px, lower edge) -> (must, found)
   double cascade_ms = 0, svm_ms = 0;

@@ -14,7 +14,6 @@ namespace percept::vision {
 
 namespace {
 
-// The pixels where the colour is, in YCrCb.
 // The regions of a strong colour (colour_mask, in Cb) of the YCrCb window
 // `ycc` that are taller than wide and reach below row `middle` (the
 // middle of the robot's box) are painted as body (TeamClassifier::kBodyGrey,
@@ -50,6 +49,7 @@ void paint_walls(cv::Mat& ycc, int middle) {
   }
 }
 
+// The pixels where the colour is, in YCrCb.
 std::vector<cv::Vec3b> colour_region(const cv::Mat& bgr, TeamFeatures kind, double margin) {
   std::vector<cv::Vec3b> out;
   if (kind == TeamFeatures::kObject) {
