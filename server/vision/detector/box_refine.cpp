@@ -16,18 +16,11 @@ namespace {
 // Grey levels between the object's and the background's mean (the ball in
 // Cr is 60..90 above the carpet; a white line 20).
 constexpr double kMinContrast = 30;
-constexpr double kMinChroma = 30;  // off neutral (128), for refine_colour: see the header
 // Below neutral in Cb lie yellow and the green carpet too (Cb 105 +- 3 at
 // every illumination): a window of carpet with a robot's yellow marker in
 // it comes to about 30 off, and grew over the whole carpet. Yellow goals
 // are 47-66 off.
 constexpr double kMinChromaBelow = 40;
-
-// Connected component i's box, from cv::connectedComponentsWithStats.
-cv::Rect component_box(const cv::Mat& stats, int i) {
-  return {stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),
-          stats.at<int>(i, cv::CC_STAT_HEIGHT)};
-}
 
 // A window's part inside the image, at most kMaxSide px a side: halved (by
 // area_resize) as often as it takes. The regions are found there and
@@ -148,7 +141,7 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
   const double mean_high = cv::mean(c, high)[0], mean_low = cv::mean(c, low)[0];
   if (mean_high - mean_low < kMinContrast) return std::nullopt;
   const bool high_is_colour = mean_high - 128 > 128 - mean_low;
-  if (high_is_colour ? mean_high - 128 < kMinChroma : 128 - mean_low < kMinChromaBelow) return std::nullopt;
+  if (high_is_colour ? mean_high - 128 < kMinColourChroma : 128 - mean_low < kMinChromaBelow) return std::nullopt;
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(high_is_colour ? high : low, labels, stats, centroids, 8, CV_32S);
   int largest = 0;

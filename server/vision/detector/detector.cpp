@@ -144,7 +144,6 @@ void add_edge_regions(const ClassModel& m, const std::vector<cv::Rect>& windows,
   }
 }
 
-
 // `box` (inside `image`), run on to `window`'s sides where it touches the
 // image's edge: a window past the edge repeats the edge's pixels
 // (shrunk_window), those of the box among them.
@@ -171,6 +170,12 @@ cv::Rect team_window(const ClassModel& m, const cv::Rect& window, const cv::Rect
   return object_crop(box, {box.x + box.width / 2, box.y + box.height / 2}, m.info.margin, image, 1.0, aspect).value_or(window);
 }
 
+// `d` with box `box`, and its centroid that box's centre.
+void set_box(Detection& d, const cv::Rect& box) {
+  d.box = box;
+  d.centroid = {box.x + box.width / 2.0, box.y + box.height / 2.0};
+}
+
 // Whether robot `a` stands in front of robot `b`: lower in the image,
 // nearer on the floor.
 bool in_front_of(const Detection& a, const Detection& b) { return a.box.br().y > b.box.br().y; }
@@ -186,11 +191,7 @@ void trim_robots_behind(const cv::Mat& grey, std::vector<Detection>& dets, std::
     }
     trimmed.push_back(fronts.empty() ? dets[i].box : trim_behind(grey, dets[i].box, fronts));
   }
-  for (std::size_t i = first; i < dets.size(); ++i) {
-    Detection& d = dets[i];
-    d.box = trimmed[i - first];
-    d.centroid = {d.box.x + d.box.width / 2.0, d.box.y + d.box.height / 2.0};
-  }
+  for (std::size_t i = first; i < dets.size(); ++i) set_box(dets[i], trimmed[i - first]);
 }
 
 // The marker (of `markers`, marker_regions) on each robot of detections
@@ -260,8 +261,8 @@ void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vecto
                 std::vector<Detection>& dets, std::size_t first, const std::vector<cv::Rect>& marker_boxes, double share) {
   const cv::Size reader(TeamClassifier::kReaderPx, TeamClassifier::kReaderPx);
   const cv::Rect image({0, 0}, bgr.size());
-  const auto own = team.kind() == TeamFeatures::kMarker ? own_markers(dets, first, marker_boxes, share)
-                                                        : std::vector<std::optional<cv::Rect>>(dets.size() - first);
+  const bool markers = team.kind() == TeamFeatures::kMarker;
+  const auto own = markers ? own_markers(dets, first, marker_boxes, share) : std::vector<std::optional<cv::Rect>>(dets.size() - first);
   for (std::size_t i = first; i < dets.size(); ++i) {
     const cv::Rect& w = windows[i - first];
     const auto& marker = own[i - first];
@@ -271,7 +272,6 @@ void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vecto
     }
     cv::Mat pixels = shrunk_window(bgr, w, reader);
     bool painted = false;
-    const bool markers = team.kind() == TeamFeatures::kMarker;
     for (std::size_t k = first; markers && k < dets.size(); ++k) {
       const cv::Rect hides = past_edges(dets[k].box, image, w) & w;
       if (k == i || !in_front_of(dets[k], dets[i]) || hides.empty()) continue;
@@ -381,9 +381,8 @@ void merge_per_team(std::vector<Detection>& dets, std::size_t first) {
       merged.push_back(dets[i]);
       continue;
     }
-    same->box |= dets[i].box;
+    set_box(*same, same->box | dets[i].box);
     same->confidence = std::max(same->confidence, dets[i].confidence);
-    same->centroid = {same->box.x + same->box.width / 2.0, same->box.y + same->box.height / 2.0};
   }
   dets.resize(first);
   dets.insert(dets.end(), merged.begin(), merged.end());
@@ -504,8 +503,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       if (!boxes[i]) continue;
       Detection d;
       d.cls = m.info.cls;
-      d.box = *boxes[i];
-      d.centroid = {d.box.x + d.box.width / 2.0, d.box.y + d.box.height / 2.0};
+      set_box(d, *boxes[i]);
       d.confidence = o.svm_stage ? SvmStage::confidence(scores[i]) : 0.5;
       if (d.confidence < o.min_confidence) continue;
       // Two windows apart enough to pass the suppression may refine to one

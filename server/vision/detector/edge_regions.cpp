@@ -99,6 +99,11 @@ void colour_mask(const cv::Mat& chroma, bool above, cv::Mat& mask) {
   }
 }
 
+cv::Rect component_box(const cv::Mat& stats, int i) {
+  return {stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),
+          stats.at<int>(i, cv::CC_STAT_HEIGHT)};
+}
+
 cv::Rect ring_around(const cv::Mat& labels, int label, const cv::Rect& box, cv::Mat& ring) {
   // Read in the region's box and two pixels more.
   thread_local cv::Mat region;

@@ -75,17 +75,22 @@ std::vector<cv::Rect> edge_candidates(Refine refine, const cv::Mat& channel, Fra
 // The team classifier reads markers off such pixels; dark_edge_regions
 // finds bodies by them.
 constexpr int kMaxBodyChroma = 24;
+inline bool body_grey(int cr, int cb) { return std::abs(cr - 128) + std::abs(cb - 128) <= kMaxBodyChroma; }
 // A robot's body (grey 30-50 over 570-970 lux) is darker than this.
 constexpr int kMaxDarkGrey = 70;
-inline bool body_grey(int cr, int cb) { return std::abs(cr - 128) + std::abs(cb - 128) <= kMaxBodyChroma; }
 
-// A strong colour in a chroma plane: this far from neutral (128) or more,
-// as box refinement's refine_colour asks of a goal's colour.
+// A strong colour in a chroma plane: this far from neutral (128) or more
+// (box refinement's refine_colour asks it of a goal's colour above
+// neutral, as a mean).
 constexpr int kMinColourChroma = 30;
 // `mask` (8-bit): 255 where `chroma` is kMinColourChroma or more above
 // neutral (`above`: blue in Cb, the ball in Cr) or below it (yellow in
 // Cb), else 0.
 void colour_mask(const cv::Mat& chroma, bool above, cv::Mat& mask);
+
+// Connected component i's box, from cv::connectedComponentsWithStats's
+// `stats`.
+cv::Rect component_box(const cv::Mat& stats, int i);
 
 // The ring two pixels wide round region `label` of `labels` (8-bit or
 // 32-bit labels; `box`, its box there), as the mask `ring` over the box

@@ -28,6 +28,7 @@ std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
   bool have_grey = false;  // made on first use: most frames hold no marker candidate
   cv::absdiff(c, cv::Scalar::all(128), off);
   std::vector<cv::Rect> out;
+  const auto found = [&](const cv::Rect& b) { out.emplace_back(b.x * kFactor, b.y * kFactor, b.width * kFactor, b.height * kFactor); };
   int label = 0;
   const auto is_marker = [&](int l, const cv::Rect& b, int area) {
     if (area < kMinArea || b.width < b.height) return false;
@@ -67,12 +68,9 @@ std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
     }
     const int n = cv::connectedComponentsWithStats(piece, labels, stats, centroids, 8, CV_32S);
     for (int i = 1; i < n && label < 254; ++i) {
-      const cv::Rect p(b.x + stats.at<int>(i, cv::CC_STAT_LEFT), b.y + stats.at<int>(i, cv::CC_STAT_TOP),
-                       stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+      const cv::Rect p = component_box(stats, i) + b.tl();
       mask(b).setTo(++label, labels == i);
-      if (is_marker(label, p, stats.at<int>(i, cv::CC_STAT_AREA))) {
-        out.emplace_back(p.x * kFactor, p.y * kFactor, p.width * kFactor, p.height * kFactor);
-      }
+      if (is_marker(label, p, stats.at<int>(i, cv::CC_STAT_AREA))) found(p);
     }
   };
   // Blue (above neutral) and yellow (below) apart: a marker of one colour
@@ -93,7 +91,7 @@ std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
         cv::Rect b;
         const int area = cv::floodFill(mask, {x, y}, ++label, &b, 0, 0, 8);
         if (is_marker(label, b, area)) {
-          out.emplace_back(b.x * kFactor, b.y * kFactor, b.width * kFactor, b.height * kFactor);
+          found(b);
         } else {
           split_walls(label, b);
         }

@@ -35,8 +35,7 @@ void paint_walls(cv::Mat& ycc, int middle) {
     if (below == ycc.rows || cv::countNonZero(mask.rowRange(below, ycc.rows)) == 0) continue;
     const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
     for (int r = 1; r < n; ++r) {
-      const cv::Rect b(stats.at<int>(r, cv::CC_STAT_LEFT), stats.at<int>(r, cv::CC_STAT_TOP), stats.at<int>(r, cv::CC_STAT_WIDTH),
-                       stats.at<int>(r, cv::CC_STAT_HEIGHT));
+      const cv::Rect b = component_box(stats, r);
       if (b.br().y <= middle || b.height <= b.width) continue;
       for (int y = b.y; y < b.br().y; ++y) {
         const int* label = labels.ptr<int>(y);
