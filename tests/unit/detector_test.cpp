@@ -380,6 +380,53 @@ TEST(Detector, ABoxShortForWhereItStandsIsAPart) {
   EXPECT_FALSE(short_for_its_row(prior, {300, 480 - standing / 2, standing, standing / 2}, image)) << "cut by the bottom";
 }
 
+// A box stands on the wall when the strip under it is the wall's neutral,
+// not-dark grey; not on the carpet, on a thin line across it, on a coloured
+// goal, or at the image's bottom with no strip under it.
+TEST(Detector, ABoxOverTheWallsGreyStandsOnTheWall) {
+  cv::Mat bgr(120, 160, CV_8UC3, cv::Scalar(70, 140, 60));  // carpet
+  const cv::Rect box(40, 10, 40, 40);
+  bgr(cv::Rect(0, 0, 160, 70)).setTo(cv::Scalar(125, 128, 130));  // the wall, under the box's bottom for 20 rows
+  bgr(box).setTo(cv::Scalar(45, 45, 45));
+  cv::Mat grey, cr, cb;
+  const auto planes = [&] {
+    FrameChannels f(bgr);
+    grey = f.get(Channel::kGrey).clone();
+    cr = f.get(Channel::kCr).clone();
+    cb = f.get(Channel::kCb).clone();
+  };
+  planes();
+  EXPECT_TRUE(on_the_wall(box, grey, cr, cb));
+  EXPECT_FALSE(on_the_wall({40, 30, 40, 40}, grey, cr, cb)) << "its bottom on the carpet";
+  EXPECT_FALSE(on_the_wall({40, 90, 40, 30}, grey, cr, cb)) << "cut by the image's bottom";
+  bgr(cv::Rect(0, 0, 160, 70)).setTo(cv::Scalar(70, 140, 60));
+  bgr(cv::Rect(0, 51, 160, 3)).setTo(cv::Scalar(220, 220, 220));  // a line across the carpet
+  bgr(box).setTo(cv::Scalar(45, 45, 45));
+  planes();
+  EXPECT_FALSE(on_the_wall(box, grey, cr, cb)) << "on a line";
+  bgr(cv::Rect(0, 51, 160, 20)).setTo(cv::Scalar(200, 60, 30));  // a blue goal in front
+  planes();
+  EXPECT_FALSE(on_the_wall(box, grey, cr, cb)) << "over a goal";
+  bgr(cv::Rect(0, 51, 160, 20)).setTo(cv::Scalar(50, 50, 50));  // a dark robot in front
+  planes();
+  EXPECT_FALSE(on_the_wall(box, grey, cr, cb)) << "over a robot";
+}
+
+// A dark box beyond the wall (second held-out set, seed 991, image 424,
+// 920 lux: cut by the image's top at its left corner, 41x19 px over the
+// wall's grey) draws a robot window the SVM stage takes; it stands on the
+// wall, not the floor, and is not reported. The robots are.
+TEST(Detector, ADarkBoxBeyondTheWallIsNoRobot) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const DatasetImage d = dataset_image(991, 424, 920);
+  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+  const cv::Rect corner(0, 0, 60, 30);
+  for (const Detection& x : found) EXPECT_LT((x.box & corner).area(), x.box.area() / 2) << x.box << " on the wall";
+  for (const auto& o : d.frame.objects) {
+    if (a_robot(o) && o.visible_fraction >= 0.5) EXPECT_NE(detection_on(found, o.box), nullptr) << o.box;
+  }
+}
+
 // A robot half hidden behind another (second held-out set, seed 991,
 // image 876, 570 lux: 40x35 px in view, behind one of 73x66): a window too
 // small for it, on the part above the front robot's top face, scores

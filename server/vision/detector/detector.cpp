@@ -373,6 +373,27 @@ void drop_robots_inside_front(std::vector<Detection>& dets, std::size_t first) {
   erase_marked(dets, drop);
 }
 
+bool on_the_wall(const cv::Rect& box, const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb) {
+  const int rows = std::max(kWallStripMinRows, box.height / kWallStripShare);
+  const cv::Rect strip = cv::Rect(box.x, box.br().y + 1, box.width, rows) & cv::Rect({0, 0}, grey.size());
+  if (strip.height < kWallStripMinRows || strip.width < 1) return false;
+  int wall = 0;
+  for (int y = strip.y; y < strip.br().y; ++y) {
+    const auto *g = grey.ptr<std::uint8_t>(y), *r = cr.ptr<std::uint8_t>(y), *b = cb.ptr<std::uint8_t>(y);
+    for (int x = strip.x; x < strip.br().x; ++x) {
+      wall += g[x] > kMinWallGrey && std::abs(r[x] - 128) + std::abs(b[x] - 128) < kMaxWallChroma;
+    }
+  }
+  return wall >= kOnWall * strip.area();
+}
+
+void drop_robots_on_the_wall(std::vector<Detection>& dets, std::size_t first, const cv::Mat& grey, const cv::Mat& cr,
+                             const cv::Mat& cb) {
+  std::vector<bool> drop(dets.size(), false);
+  for (std::size_t i = first; i < dets.size(); ++i) drop[i] = on_the_wall(dets[i].box, grey, cr, cb);
+  erase_marked(dets, drop);
+}
+
 void merge_per_team(std::vector<Detection>& dets, std::size_t first) {
   std::vector<Detection> merged;
   for (std::size_t i = first; i < dets.size(); ++i) {
@@ -517,6 +538,8 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     if (m.info.refine == Refine::kDarkBlob) trim_robots_behind(channel, out, first);
     if (m.team) read_teams(*m.team, bgr, team_windows, out, first, marker_boxes, m.info.marker_share);
     if (m.info.refine == Refine::kDarkBlob) drop_robots_inside_front(out, first);
+    if (m.info.refine == Refine::kDarkBlob)
+      drop_robots_on_the_wall(out, first, channels.get(Channel::kGrey), channels.get(Channel::kCr), channels.get(Channel::kCb));
     if (m.info.one_per_team) merge_per_team(out, first);
     ms.post_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t2).count();
     if (stats) stats->push_back(std::move(ms));

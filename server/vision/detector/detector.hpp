@@ -150,6 +150,24 @@ void drop_goals_on_robots(std::vector<Detection>& detections);
 constexpr double kInsideFront = 0.85;
 void drop_robots_inside_front(std::vector<Detection>& detections, std::size_t first);
 
+// Whether a robot's box stands on the wall round the field rather than on
+// the floor: the strip under it (a quarter of its height, kWallStripMinRows
+// at least, inside the image) is nearly all (kOnWall) neutral (Cr and Cb
+// together under kMaxWallChroma off 128) and not dark (grey over
+// kMinWallGrey), as the wall is; under a robot on the field lie the
+// carpet, lines seen thin, the dark bodies and coloured goals in front.
+// Robot-like dark boxes beyond the wall show above it (second held-out
+// set: one robot false alarm fewer, at 920 lux 0.013 -> 0.007 a frame; the
+// goal-rich set one fewer; no robot lost on any set). The bounds hold
+// from grey 70 to 110 and chroma 10 to 24; at a share of 0.7 a close robot
+// standing on a broad line went (first set), at 0.8 to 0.95 none.
+// Detector::detect drops them after drop_robots_inside_front.
+constexpr int kWallStripMinRows = 4, kWallStripShare = 4, kMinWallGrey = 90, kMaxWallChroma = 16;
+constexpr double kOnWall = 0.9;
+bool on_the_wall(const cv::Rect& box, const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb);
+void drop_robots_on_the_wall(std::vector<Detection>& detections, std::size_t first, const cv::Mat& grey, const cv::Mat& cr,
+                             const cv::Mat& cb);
+
 // Whether a detection's box (refined), not cut by the image's top or
 // bottom, is under kMinStandingHeight of the height of an object standing
 // on the floor at its bottom row: a part of one, such as the part of a
