@@ -103,10 +103,17 @@ std::vector<std::pair<int, int>> GroundPrior::window_rows(double window_px, doub
                                                          int reach_px) const {
   std::vector<std::pair<int, int>> out;
   const int last_top = image_rows_ + reach_px - static_cast<int>(std::ceil(window_px));
+  // The object's bottom row for a window whose top is y is y + below,
+  // rounded as height_range rounds it, half away from zero (std::lround,
+  // a library call, cost half the time of this loop run once per scale).
+  const double below = (window_px + object_px) / 2 - 1;
+  const long rows = static_cast<long>(lo_.size());
   for (int y = -reach_px; y <= last_top; ++y) {
-    const auto r = height_range(y + (window_px + object_px) / 2 - 1);
-    const bool fits = r && object_px >= r->first / (1 + tolerance) && object_px <= r->second * (1 + tolerance);
-    if (!fits) continue;
+    const double b = y + below;
+    const long v = static_cast<long>(b < 0 ? b - 0.5 : b + 0.5);
+    if (v < 0 || v >= rows) continue;
+    const double lo = lo_[static_cast<std::size_t>(v)], hi = hi_[static_cast<std::size_t>(v)];
+    if (lo < 0 || object_px < lo / (1 + tolerance) || object_px > hi * (1 + tolerance)) continue;
     if (!out.empty() && out.back().second == y - 1) {
       out.back().second = y;
     } else {
