@@ -156,8 +156,8 @@ CascadeWindows cascade_windows(const vision::Cascade& c, const train::TrainingSe
     // (edge_regions.hpp) too: the SVM stage learns from those, the objects
     // among them and what is none.
     vision::FrameChannels planes(colour);
-    const auto more = vision::edge_candidates(refine, ts.backgrounds[i].grey, planes, c.window, s.margin,
-                                              /*taller_than_image=*/false);
+    const auto more =
+        vision::edge_candidates(refine, ts.backgrounds[i].grey, planes, c.window, s.margin, vision::kTrainingEdgeSearch);
     candidates.insert(candidates.end(), more.begin(), more.end());
     for (const cv::Rect& w : candidates) {
       const cv::Rect box = vision::object_box(w, s.margin) & image;

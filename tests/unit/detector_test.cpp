@@ -423,7 +423,29 @@ TEST(Detector, ADarkBoxBeyondTheWallIsNoRobot) {
   const cv::Rect corner(0, 0, 60, 30);
   for (const Detection& x : found) EXPECT_LT((x.box & corner).area(), x.box.area() / 2) << x.box << " on the wall";
   for (const auto& o : d.frame.objects) {
-    if (a_robot(o) && o.visible_fraction >= 0.5) EXPECT_NE(detection_on(found, o.box), nullptr) << o.box;
+    if (a_robot(o) && o.visible_fraction >= 0.5) {
+      EXPECT_NE(detection_on(found, o.box), nullptr) << o.box;
+    }
+  }
+}
+
+// A robot behind another at the image's top left corner (second held-out
+// set, seed 991, image 659, 970 lux: 99x51 px, 0.54 of it in view) whose
+// dark body joins the front robot's, 162x138 px: no cascade window of its
+// own, and the region at the edge is both. Its piece up to where the
+// region's bottom drops to the front robot's (DarkEdgeSearch::
+// pieces_behind) finds it.
+TEST(Detector, ARobotBehindAnotherAtTheCornerIsFoundFromItsPieceOfTheEdgeRegion) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const DatasetImage d = dataset_image(991, 659, 970);
+  const auto* behind = robot_in_view(d.frame, [](const auto& o) { return o.box.x == 0 && o.box.y == 0; });
+  ASSERT_NE(behind, nullptr);
+  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+  EXPECT_NE(detection_on(found, behind->box), nullptr) << behind->box;
+  for (const auto& o : d.frame.objects) {
+    if (a_robot(o) && o.visible_fraction >= 0.5) {
+      EXPECT_NE(detection_on(found, o.box), nullptr) << o.box;
+    }
   }
 }
 

@@ -94,6 +94,32 @@ TEST(DarkEdgeRegions, FindsRobotsBodiesCutByTheEdgeShowingHalfOfOneOrMore) {
   EXPECT_TRUE(dark_edge_regions(grey, cr, cb).empty());
 }
 
+// A robot behind another at the left edge: its body (short, its bottom
+// high) and the taller one in front are one dark region; the piece up to
+// where the region's bottom drops is a region too (pieces_behind), and
+// only the whole without it. Not where the bottom slopes gently.
+TEST(DarkEdgeRegions, ARobotBehindJoinedToTheOneInFrontIsAPieceOfItsOwn) {
+  cv::Mat grey = bright_grey(), cr = neutral_plane(), cb = neutral_plane();
+  const cv::Rect behind(0, 100, 80, 60), front(80, 60, 200, 200);
+  grey(behind).setTo(40);
+  grey(front).setTo(40);
+  const cv::Rect whole = behind | front;
+  const auto found = dark_edge_regions(grey, cr, cb);
+  ASSERT_EQ(found.size(), 2u);
+  expect_near(found[0], whole, 4);
+  expect_near(found[1], behind, 4);
+  DarkEdgeSearch without;
+  without.pieces_behind = false;
+  const auto alone = dark_edge_regions(grey, cr, cb, without);
+  ASSERT_EQ(alone.size(), 1u);
+  expect_near(alone[0], whole, 4);
+  EXPECT_EQ(dark_edge_regions(grey, cr, cb, kTrainingEdgeSearch).size(), 1u);
+  // A bottom that falls a row every 8 px (a body seen slanting): no step.
+  grey.setTo(110);
+  for (int x = 0; x < 280; ++x) grey(cv::Rect(x, 100, 1, 60 + x / 8)).setTo(40);
+  EXPECT_EQ(dark_edge_regions(grey, cr, cb).size(), 1u);
+}
+
 // The ball's Cr at the edge: a ball cut by the side edge, showing more
 // than half of itself; not a sliver, not a region below neutral, not one
 // short of the window.

@@ -1,6 +1,8 @@
 #include "vision/detector/edge_regions.hpp"
 
+#include <algorithm>
 #include <cstdint>
+#include <optional>
 
 #include <opencv2/imgproc.hpp>
 
@@ -39,19 +41,64 @@ std::vector<cv::Rect> regions_at_edge(cv::Mat& mask, Keep keep) {
   return out;
 }
 
-// The regions of `mask` at its edge at least `min_height_px` tall (image
-// pixels) that show at least kMinShown of an object about as wide as tall:
-// one at a side at least that share as wide as tall, one at the top at
-// least that share as tall as wide.
-std::vector<cv::Rect> half_shown_regions(cv::Mat& mask, int min_height_px, bool taller_than_image) {
-  return regions_at_edge(mask, [&](int, const cv::Rect& box, int area) {
-    if (box.height * kFactor < min_height_px || area < kMinFill * box.area()) return false;
-    const bool side = box.x == 0 || box.br().x == mask.cols;
-    // Cut by the top and the bottom too: taller than the image, of no known height.
-    const bool tall = taller_than_image && box.y == 0 && box.br().y == mask.rows;
-    if (side && !tall && box.width < kMinShown * box.height) return false;
-    return !(box.y == 0 && box.height < kMinShown * box.width);
+// Whether region box `box` (plane pixels) of a plane of size `plane` is at
+// least `min_height_px` tall (image pixels) and shows at least kMinShown
+// of an object about as wide as tall: one at a side at least that share as
+// wide as tall, one at the top at least that share as tall as wide.
+bool shows_half(const cv::Rect& box, const cv::Size& plane, int min_height_px, bool taller_than_image) {
+  if (box.height * kFactor < min_height_px) return false;
+  const bool side = box.x == 0 || box.br().x == plane.width;
+  // Cut by the top and the bottom too: taller than the image, of no known height.
+  const bool tall = taller_than_image && box.y == 0 && box.br().y == plane.height;
+  if (side && !tall && box.width < kMinShown * box.height) return false;
+  return !(box.y == 0 && box.height < kMinShown * box.width);
+}
+
+// The part of region `label` of `mask` (box `b`) at the image's side up
+// to where its bottom (lowest pixel of each column) drops by a quarter of
+// the region's height or more below the part's own bottom (the lowest over
+// the first half of the way there), in two columns running: see
+// DarkEdgeSearch::pieces_behind.
+std::optional<cv::Rect> piece_behind(const cv::Mat& mask, int label, const cv::Rect& b) {
+  const bool left = b.x == 0, right = b.br().x == mask.cols;
+  if (left == right || b.width < 3) return std::nullopt;
+  // Per column, from the side: the region's lowest and highest row.
+  std::vector<int> bottoms(static_cast<std::size_t>(b.width), -1), tops(bottoms.size(), b.br().y);
+  for (std::size_t i = 0; i < bottoms.size(); ++i) {
+    const int x = left ? b.x + static_cast<int>(i) : b.br().x - 1 - static_cast<int>(i);
+    for (int y = b.y; y < b.br().y; ++y) {
+      if (mask.at<std::uint8_t>(y, x) != label) continue;
+      tops[i] = std::min(tops[i], y);
+      bottoms[i] = y;
+    }
+  }
+  const int drop = std::max(2, b.height / 4);
+  for (std::size_t i = 2; i + 1 < bottoms.size(); ++i) {
+    const int own = *std::max_element(bottoms.begin(), bottoms.begin() + static_cast<long>((i + 1) / 2));
+    if (own < 0 || bottoms[i] <= own + drop || bottoms[i + 1] <= own + drop) continue;
+    const int low = *std::max_element(bottoms.begin(), bottoms.begin() + static_cast<long>(i));
+    const int high = *std::min_element(tops.begin(), tops.begin() + static_cast<long>(i));
+    const int width = static_cast<int>(i);
+    return cv::Rect(left ? b.x : b.br().x - width, high, width, low - high + 1);
+  }
+  return std::nullopt;
+}
+
+// The regions of `mask` at its edge that shows_half, and with `pieces`
+// their piece_behind that does.
+std::vector<cv::Rect> half_shown_regions(cv::Mat& mask, int min_height_px, bool taller_than_image, bool pieces) {
+  std::vector<cv::Rect> behind;
+  auto out = regions_at_edge(mask, [&](int label, const cv::Rect& box, int area) {
+    if (pieces) {
+      const auto piece = piece_behind(mask, label, box);
+      if (piece && shows_half(*piece, mask.size(), min_height_px, false)) {
+        behind.emplace_back(piece->x * kFactor, piece->y * kFactor, piece->width * kFactor, piece->height * kFactor);
+      }
+    }
+    return area >= kMinFill * box.area() && shows_half(box, mask.size(), min_height_px, taller_than_image);
   });
+  out.insert(out.end(), behind.begin(), behind.end());
+  return out;
 }
 
 // The windows a cascade of window `window` and crop margin `margin` would
@@ -125,7 +172,7 @@ std::vector<cv::Rect> edge_region_windows(const cv::Mat& chroma, const cv::Mat& 
   return windows_on(edge_regions(chroma, grey, 2 * window.height), chroma.size(), window, margin);
 }
 
-std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, bool taller_than_image) {
+std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, DarkEdgeSearch search) {
   CV_Assert(grey.type() == CV_8UC1 && cr.type() == CV_8UC1 && cb.type() == CV_8UC1 && cr.size() == grey.size() &&
             cb.size() == grey.size());
   const cv::Size small(grey.cols / kFactor, grey.rows / kFactor);
@@ -142,12 +189,12 @@ std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, 
       pm[x] = pg[x] < kMaxDarkGrey && body_grey(pr[x], pb[x]) ? 255 : 0;
     }
   }
-  return half_shown_regions(mask, kMinDarkHeightPx, taller_than_image);
+  return half_shown_regions(mask, kMinDarkHeightPx, search.taller_than_image, search.pieces_behind);
 }
 
 std::vector<cv::Rect> dark_edge_region_windows(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, cv::Size window,
-                                               double margin, bool taller_than_image) {
-  return windows_on(dark_edge_regions(grey, cr, cb, taller_than_image), grey.size(), window, margin);
+                                               double margin, DarkEdgeSearch search) {
+  return windows_on(dark_edge_regions(grey, cr, cb, search), grey.size(), window, margin);
 }
 
 std::vector<cv::Rect> bright_edge_regions(const cv::Mat& chroma, int min_height_px) {
@@ -157,7 +204,7 @@ std::vector<cv::Rect> bright_edge_regions(const cv::Mat& chroma, int min_height_
   thread_local cv::Mat plane, mask;
   area_resize(chroma, plane, small);
   colour_mask(plane, true, mask);
-  return half_shown_regions(mask, min_height_px, false);
+  return half_shown_regions(mask, min_height_px, false, false);
 }
 
 std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size window, double margin) {
@@ -165,7 +212,7 @@ std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size
 }
 
 std::vector<cv::Rect> edge_candidates(Refine refine, const cv::Mat& channel, FrameChannels& planes, cv::Size window,
-                                      double margin, bool taller_than_image) {
+                                      double margin, DarkEdgeSearch search) {
   switch (refine) {
     case Refine::kColour:
       return edge_region_windows(channel, planes.get(Channel::kGrey), window, margin);
@@ -173,7 +220,7 @@ std::vector<cv::Rect> edge_candidates(Refine refine, const cv::Mat& channel, Fra
       return bright_edge_region_windows(channel, window, margin);
     case Refine::kDarkBlob:
       return dark_edge_region_windows(planes.get(Channel::kGrey), planes.get(Channel::kCr), planes.get(Channel::kCb), window,
-                                      margin, taller_than_image);
+                                      margin, search);
     case Refine::kNone:
       break;
   }

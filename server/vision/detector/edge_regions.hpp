@@ -32,22 +32,39 @@ std::vector<cv::Rect> edge_regions(const cv::Mat& chroma, const cv::Mat& grey, i
 // (whose SVM stage learns from them) both take them from here.
 std::vector<cv::Rect> edge_region_windows(const cv::Mat& chroma, const cv::Mat& grey, cv::Size window, double margin);
 
+// Which robots cut by the image's edge dark_edge_regions gives, beyond
+// those half in view of their own: for percept-train both false (the
+// shipped robot SVM learnt without either; see edge_candidates).
+struct DarkEdgeSearch {
+  // A region cut by the image's top and bottom, taller than the image.
+  bool taller_than_image = true;
+  // The piece of a region at a side up to where its bottom drops by a
+  // quarter of its height or more (two columns on): there the body of a
+  // robot behind, cut by the side, meets the taller body of one in front
+  // and the two are one dark region; the piece is a region of its own if it
+  // shows half a robot (second held-out set: at 970 lux 98.74 -> 99.37 %,
+  // one robot more; no false alarm more on any set; a drop of a third or a
+  // fifth of the height: one false alarm more on one set).
+  bool pieces_behind = true;
+};
+constexpr DarkEdgeSearch kTrainingEdgeSearch{false, false};
+
 // Robots cut by the image's edge likewise (the ground prior expects a
 // whole robot, and a window centred on the part in view holds the edge's
 // repeated pixels): the dark grey regions (a robot's body: grey under 70,
 // |Cr - 128| + |Cb - 128| at most 24) at least 24 px tall that touch the
 // left, top or right edge and show at least half a robot: one at a side
 // at least half as wide as tall (unless it touches the top and the bottom
-// too and `taller_than_image`: a robot taller than the image, whose height
-// is not its own), one at
+// too and `search.taller_than_image`: a robot taller than the image, whose
+// height is not its own), one at
 // the top at least half as tall as wide (less, and under half of it is in
 // view: the datasets' difficult objects, which nobody must find, and where
 // a sliver's box rarely matches). Read at a quarter of the size, as
-// edge_regions.
+// edge_regions; and the pieces of robots behind (search.pieces_behind).
 std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb,
-                                        bool taller_than_image = true);
+                                        DarkEdgeSearch search = {});
 std::vector<cv::Rect> dark_edge_region_windows(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, cv::Size window,
-                                               double margin, bool taller_than_image = true);
+                                               double margin, DarkEdgeSearch search = {});
 
 // Balls cut by the image's edge likewise: the regions of a chroma plane
 // (the ball's Cr) at least 30 above neutral, at least the cascade's window
@@ -61,14 +78,14 @@ std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size
 // edge_region_windows, blob (the ball) bright_edge_region_windows,
 // dark_blob (robots) dark_edge_region_windows, none none. Detector and
 // percept-train (whose SVM stage learns from them) both take them here;
-// percept-train without the robots taller than the image
-// (`taller_than_image` false): with those among its windows (a few of
-// thousands) the robot SVM, which samples 2000 of them, came out worse
-// (held-out robots found 99.67 -> 99.33 % and 98.91 -> 98.71 %, false
-// alarms on the second set 0.010 -> 0.013 per frame), so the shipped one
-// was trained without them.
+// percept-train with kTrainingEdgeSearch, without the robots taller than
+// the image: with those among its windows (a few of thousands) the robot
+// SVM, which samples 2000 of them, came out worse (held-out robots found
+// 99.67 -> 99.33 % and 98.91 -> 98.71 %, false alarms on the second set
+// 0.010 -> 0.013 per frame), so the shipped one was trained without them;
+// and without the pieces of robots behind, which came after it.
 std::vector<cv::Rect> edge_candidates(Refine refine, const cv::Mat& channel, FrameChannels& planes, cv::Size window,
-                                      double margin, bool taller_than_image = true);
+                                      double margin, DarkEdgeSearch search = {});
 
 // A robot's body is dark grey: within this of neutral in |Cr - 128| +
 // |Cb - 128| (the simulator's bodies are within 6; a blue goal is 50 off).
