@@ -91,5 +91,32 @@ TEST(GroundPrior, NoObjectsAboveTheHorizonAndBandsOnlyWhereTheSizeFits) {
   EXPECT_GT(prior.window_rows(h * 1.15, h, 0.2, 20).back().second, rows.back().second);
 }
 
+// A prior made from floor samples shared between models is the prior made
+// on its own; and one made for another pan of the head is the same, row
+// for row (the floor looks the same from every pan), which is why the
+// detector keeps one prior for every pan of a tilt.
+TEST(GroundPrior, FromSharedFloorSamplesAndAnyPanIsTheSamePrior) {
+  const sim::Renderer r({}, {}, sim::FieldSpec{});
+  const camera::CameraModel cam;
+  const Eigen::Isometry3d ahead = r.head().camera_in_robot(0, 30), aside = r.head().camera_in_robot(25, 30);
+  const FloorSamples floor(cam, ahead);
+  for (const Profile profile : {Profile{Shape::kBox, 15.4}, Profile{Shape::kSphere, 4.3}}) {
+    const GroundPrior alone(cam, ahead, profile), shared(cam, profile, floor), panned(cam, aside, profile);
+    int rows = 0;
+    for (int row = 0; row < 720; ++row) {
+      const auto a = alone.height_range(row), s = shared.height_range(row), p = panned.height_range(row);
+      ASSERT_EQ(a.has_value(), s.has_value()) << row;
+      ASSERT_EQ(a.has_value(), p.has_value()) << row;
+      if (!a) continue;
+      ++rows;
+      EXPECT_EQ(a->first, s->first);
+      EXPECT_EQ(a->second, s->second);
+      EXPECT_NEAR(a->first, p->first, 1e-6 * a->first) << row;
+      EXPECT_NEAR(a->second, p->second, 1e-6 * a->second) << row;
+    }
+    EXPECT_GT(rows, 300);
+  }
+}
+
 }  // namespace
 }  // namespace percept::vision

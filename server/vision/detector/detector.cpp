@@ -414,17 +414,25 @@ std::shared_ptr<const GroundPrior> Detector::prior_for(std::size_t model, const 
   // The floor looks the same from every pan: the key is the camera's height,
   // its axes' slopes to the floor and the image size.
   const auto& r = pose.linear();
-  const auto key = std::make_tuple(model, static_cast<int>(std::lround(pose.translation().z() * 100)),
-                                   std::lround(r(2, 0) * 1e4), std::lround(r(2, 1) * 1e4), std::lround(r(2, 2) * 1e4),
-                                   camera.intrinsics().width_px * 10000 + camera.intrinsics().height_px);
+  const PoseKey pose_key{static_cast<int>(std::lround(pose.translation().z() * 100)), std::lround(r(2, 0) * 1e4),
+                         std::lround(r(2, 1) * 1e4), std::lround(r(2, 2) * 1e4),
+                         camera.intrinsics().width_px * 10000 + camera.intrinsics().height_px};
+  const auto key = std::make_pair(model, pose_key);
+  std::shared_ptr<const FloorSamples> floor;
   {
     const std::lock_guard lock(priors_mutex_);
     if (const auto it = priors_.find(key); it != priors_.end()) return it->second;
+    if (const auto it = floors_.find(pose_key); it != floors_.end()) floor = it->second;
   }
-  auto p = std::make_shared<const GroundPrior>(camera, pose, Profile{models_[model].info.shape, models_[model].info.object_size_cm});
+  if (!floor) floor = std::make_shared<const FloorSamples>(camera, pose);
+  // Made for the pose the floor samples were made for: the same prior as
+  // this pose's, whatever the pan.
+  auto p = std::make_shared<const GroundPrior>(camera, Profile{models_[model].info.shape, models_[model].info.object_size_cm}, *floor);
   const std::lock_guard lock(priors_mutex_);
   if (priors_.size() > 512) priors_.clear();  // a bounded memory of recent poses
+  if (floors_.size() > 512) floors_.clear();
   priors_.emplace(key, p);
+  floors_.emplace(pose_key, floor);
   return p;
 }
 

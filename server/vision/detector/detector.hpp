@@ -198,14 +198,17 @@ class Detector {
 
  private:
   // The ground prior depends on the camera's height and its tilt to the
-  // floor (not on the pan): kept per model for the last poses seen.
+  // floor (not on the pan): kept per model for the last poses seen, made
+  // from floor samples shared by the models.
   std::shared_ptr<const GroundPrior> prior_for(std::size_t model, const camera::CameraModel& camera,
                                                const Eigen::Isometry3d& pose) const;
 
   std::vector<ClassModel> models_;
   camera::CameraModel camera_;
+  using PoseKey = std::tuple<int, long, long, long, int>;
   mutable std::mutex priors_mutex_;
-  mutable std::map<std::tuple<std::size_t, int, long, long, long, int>, std::shared_ptr<const GroundPrior>> priors_;
+  mutable std::map<std::pair<std::size_t, PoseKey>, std::shared_ptr<const GroundPrior>> priors_;  // per model
+  mutable std::map<PoseKey, std::shared_ptr<const FloorSamples>> floors_;
 };
 
 // Reads a model folder's manifest.yaml; throws std::runtime_error naming

@@ -52,29 +52,52 @@ std::optional<Span> sphere_span(const camera::CameraModel& cam, const Eigen::Iso
   return Span{std::min(p1->y(), p2->y()), std::max(p1->y(), p2->y())};
 }
 
-std::optional<Span> span_at(const camera::CameraModel& cam, const Eigen::Isometry3d& pose, double u, double contact_row,
-                            const Profile& p) {
-  const auto floor = camera::pixel_to_plane(cam, pose, {u, contact_row});
+std::optional<Span> span_from(const camera::CameraModel& cam, const Eigen::Isometry3d& pose,
+                              const std::optional<Eigen::Vector3d>& floor, const Profile& p) {
   if (!floor) return std::nullopt;
   return p.shape == Shape::kBox ? box_span(cam, pose, *floor, p.size_cm) : sphere_span(cam, pose, *floor, p.size_cm / 2);
 }
 
+std::optional<Span> span_at(const camera::CameraModel& cam, const Eigen::Isometry3d& pose, double u, double contact_row,
+                            const Profile& p) {
+  return span_from(cam, pose, camera::pixel_to_plane(cam, pose, {u, contact_row}), p);
+}
+
+// Rows below the image too: the bottoms of objects the image edge cuts.
+int table_rows(const camera::Intrinsics& k) { return k.height_px + k.height_px / 2; }
+
 }  // namespace
 
-GroundPrior::GroundPrior(const camera::CameraModel& camera, const Eigen::Isometry3d& robot_T_camera, const Profile& profile) {
+FloorSamples::FloorSamples(const camera::CameraModel& camera, const Eigen::Isometry3d& robot_T_camera)
+    : pose_(robot_T_camera) {
+  const auto& k = camera.intrinsics();
+  const int table = table_rows(k);
+  for (double u : {0.0, k.cx_px, k.width_px - 1.0}) {
+    Column c;
+    c.u = u;
+    for (double v = -0.5 * k.height_px; v < table + 0.5 * k.height_px; v += 8) {
+      c.rows.emplace_back(v, camera::pixel_to_plane(camera, robot_T_camera, {u, v}));
+    }
+    columns_.push_back(std::move(c));
+  }
+}
+
+GroundPrior::GroundPrior(const camera::CameraModel& camera, const Eigen::Isometry3d& robot_T_camera, const Profile& profile)
+    : GroundPrior(camera, profile, FloorSamples(camera, robot_T_camera)) {}
+
+GroundPrior::GroundPrior(const camera::CameraModel& camera, const Profile& profile, const FloorSamples& floor) {
   const auto& k = camera.intrinsics();
   image_rows_ = k.height_px;
-  // Rows below the image too: the bottoms of objects the image edge cuts.
-  const int table = k.height_px + k.height_px / 2;
+  const int table = table_rows(k);
   lo_.assign(static_cast<std::size_t>(table), -1);
   hi_.assign(static_cast<std::size_t>(table), -1);
   if (profile.size_cm <= 0) return;
-  for (double u : {0.0, k.cx_px, k.width_px - 1.0}) {
+  for (const auto& column : floor.columns()) {
     // Objects standing on the floor along this column, nearer and nearer:
     // (box bottom, box height), then read off at every bottom row.
     std::vector<std::pair<double, double>> seen;
-    for (double v = -0.5 * k.height_px; v < table + 0.5 * k.height_px; v += 8) {  // heights change slowly with the row
-      const auto s = span_at(camera, robot_T_camera, u, v, profile);
+    for (const auto& [v, point] : column.rows) {
+      const auto s = span_from(camera, floor.pose(), point, profile);
       if (s && s->bottom > s->top) seen.emplace_back(s->bottom, s->bottom - s->top);
     }
     for (std::size_t i = 1; i < seen.size(); ++i) {

@@ -32,9 +32,34 @@ struct Profile {
   double size_cm = 0;
 };
 
+// The floor points a GroundPrior is read off, for one camera pose: those
+// seen along the image's left, middle and right columns at every 8th row
+// (heights change slowly with the row), from half an image above it to
+// half an image below the prior's table, nullopt where the ray does not
+// reach the floor. They are the same for every model's prior, so a
+// detector makes them once a pose: finding the floor point of a pixel is
+// half of a prior's cost (undistortion by iteration). The points are in
+// the robot's frame, so they hold for this pose only (its pan included).
+class FloorSamples {
+ public:
+  FloorSamples(const camera::CameraModel& camera, const Eigen::Isometry3d& robot_T_camera);
+  struct Column {
+    double u = 0;
+    std::vector<std::pair<double, std::optional<Eigen::Vector3d>>> rows;  // (image row, floor point)
+  };
+  const std::vector<Column>& columns() const { return columns_; }
+  const Eigen::Isometry3d& pose() const { return pose_; }
+
+ private:
+  Eigen::Isometry3d pose_;
+  std::vector<Column> columns_;
+};
+
 class GroundPrior {
  public:
   GroundPrior(const camera::CameraModel& camera, const Eigen::Isometry3d& robot_T_camera, const Profile& profile);
+  // The same for the pose `floor` was made for, from its samples.
+  GroundPrior(const camera::CameraModel& camera, const Profile& profile, const FloorSamples& floor);
 
   // Smallest and largest box height (px), over the image's columns, of an
   // object whose box bottom is on image row `bottom_row`; nullopt when that
