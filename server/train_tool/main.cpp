@@ -148,6 +148,7 @@ CascadeWindows cascade_windows(const vision::Cascade& c, const train::TrainingSe
   raw.min_neighbors = 0;
   raw.outside = s.outside;
   const vision::Refine refine = vision::parse_refine(s.refine);
+  const vision::Channel channel = vision::parse_channel(s.channel);
   for (std::size_t i = 0; i < ts.backgrounds.size(); ++i) {
     const cv::Mat colour = cv::imread(ts.image_paths[i], cv::IMREAD_COLOR);
     const cv::Rect image({0, 0}, colour.size());
@@ -157,7 +158,7 @@ CascadeWindows cascade_windows(const vision::Cascade& c, const train::TrainingSe
     // among them and what is none.
     vision::FrameChannels planes(colour);
     const auto more =
-        vision::edge_candidates(refine, ts.backgrounds[i].grey, planes, c.window, s.margin, vision::kTrainingEdgeSearch);
+        vision::edge_candidates(refine, channel, planes, c.window, s.margin, vision::kTrainingEdgeSearch);
     candidates.insert(candidates.end(), more.begin(), more.end());
     for (const cv::Rect& w : candidates) {
       const cv::Rect box = vision::object_box(w, s.margin) & image;

@@ -131,6 +131,13 @@ bool orange_middle(const cv::Mat& cr, const cv::Rect& box) {
 }
 
 std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window, const cv::Mat& grey, const cv::Mat& red) {
+  FrameChannels planes = FrameChannels::of_planes(grey, red, chroma);
+  return refine_colour(planes, Channel::kCb, window, !grey.empty(), !red.empty());
+}
+
+std::optional<cv::Rect> refine_colour(FrameChannels& planes, Channel chroma_channel, const cv::Rect& window, bool markers_apart,
+                                      bool orange_apart) {
+  const cv::Mat& chroma = planes.get(chroma_channel);
   const cv::Rect roi = window & cv::Rect({0, 0}, chroma.size());
   if (roi.width < 4 || roi.height < 4) return std::nullopt;
   const Shrunk part = shrunk_part(chroma, roi);
@@ -160,7 +167,7 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
   // the whole image at a quarter of its size, extend it.
   Shrunk quarter;
   quarter.factor = 4;
-  area_resize(chroma, quarter.pixels, {chroma.cols / quarter.factor, chroma.rows / quarter.factor});
+  quarter.pixels = planes.shrunk(chroma_channel, quarter.factor);
   cv::Mat colour;
   const double clearly = (split + (high_is_colour ? mean_high : mean_low)) / 2;
   cv::threshold(quarter.pixels, colour, clearly, 255, high_is_colour ? cv::THRESH_BINARY : cv::THRESH_BINARY_INV);
@@ -171,19 +178,15 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
     for (int col = touched.x; col < touched.br().x; ++col) touches[static_cast<std::size_t>(labels.at<int>(r, col))] = true;
   }
   const auto grow = [&](int i) { box |= quarter.to_image(component_box(stats, i)) & cv::Rect({0, 0}, chroma.size()); };
-  cv::Mat grey_quarter;  // made on first use
   const auto on_body = [&](int i) {
-    if (grey.empty()) return false;
-    if (grey_quarter.empty()) area_resize(grey, grey_quarter, quarter.pixels.size());
-    return on_dark_body(labels, i, component_box(stats, i), grey_quarter);
+    return markers_apart && on_dark_body(labels, i, component_box(stats, i), planes.shrunk(Channel::kGrey, quarter.factor));
   };
-  cv::Mat red_quarter, of_region;  // made on first use
+  cv::Mat of_region;
   const auto orange = [&](int i) {
-    if (red.empty() || high_is_colour) return false;
-    if (red_quarter.empty()) area_resize(red, red_quarter, quarter.pixels.size());
+    if (!orange_apart || high_is_colour) return false;
     const cv::Rect b = component_box(stats, i);
     cv::compare(labels(b), i, of_region, cv::CMP_EQ);
-    return cv::mean(red_quarter(b), of_region)[0] > kMaxYellowCr;
+    return cv::mean(planes.shrunk(Channel::kCr, quarter.factor)(b), of_region)[0] > kMaxYellowCr;
   };
   // Orange regions the box touches are not of the goal: the box is made
   // again from the others alone (the window's own part of it included

@@ -13,6 +13,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "vision/detector/channel.hpp"
+
 namespace percept::vision {
 
 enum class Refine { kNone, kBlob, kDarkBlob, kColour };
@@ -73,5 +75,10 @@ cv::Rect trim_behind(const cv::Mat& grey, const cv::Rect& box, const std::vector
 // goal's box either, and a window whose colour is all orange gives none.
 std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& window, const cv::Mat& grey = {},
                                       const cv::Mat& red = {});
+// The same on a frame's planes (FrameChannels, which keeps the quarter
+// planes for all of a frame's candidates): `chroma`, and its grey with
+// `markers_apart`, its Cr with `orange_apart`.
+std::optional<cv::Rect> refine_colour(FrameChannels& planes, Channel chroma, const cv::Rect& window, bool markers_apart,
+                                      bool orange_apart);
 
 }  // namespace percept::vision

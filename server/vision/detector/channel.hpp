@@ -32,14 +32,28 @@ class FrameChannels {
  public:
   FrameChannels() = default;
   explicit FrameChannels(const cv::Mat& bgr) { reset(bgr); }
-  // Another frame; what get returned before is overwritten on next use.
+  // A frame given by its grey, Cr and Cb planes (CV_8UC1, one size; an
+  // empty one for a plane nobody reads) rather than its colours: it has
+  // no Y.
+  static FrameChannels of_planes(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb);
+  // Another frame; what get and shrunk returned before is overwritten on
+  // next use.
   void reset(const cv::Mat& bgr);
   const cv::Mat& get(Channel c);
+  // Plane c (grey, Cr or Cb) at 1/`factor` (2 or 4) of the frame's size
+  // a side (area_resize, exact 2x2 averages), made once a frame, the
+  // quarter from the half (the same pixels): the searches for regions at
+  // the image's edge and for markers, and colour refinement, read the
+  // planes at these sizes, each of them once made for itself (0.016 ms
+  // a quarter plane, a few times a frame).
+  const cv::Mat& shrunk(Channel c, int factor);
 
  private:
   cv::Mat bgr_;
   cv::Mat grey_, cr_, cb_, ycc_, y_;
   bool have_planes_ = false, have_y_ = false;
+  cv::Mat shrunk_[3][2];  // [grey, Cr, Cb][half, quarter]
+  bool have_shrunk_[3][2] = {};
 };
 
 }  // namespace percept::vision

@@ -304,7 +304,7 @@ std::optional<cv::Rect> refined_box(const ClassModel& m, const cv::Rect& window,
     case Refine::kDarkBlob:
       return refine_blob(channel, window, box, true).value_or(box);
     case Refine::kColour:
-      return refine_colour(channel, window, channels.get(Channel::kGrey), channels.get(Channel::kCr));
+      return refine_colour(channels, m.info.channel, window, true, true);
     case Refine::kNone:
       break;
   }
@@ -486,10 +486,10 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     };
     if (o.edge_regions && o.svm_stage) {
       decide();
-      add_edge_regions(m, edge_candidates(m.info.refine, channel, channels, m.cascade.window, m.info.margin), decisions,
+      add_edge_regions(m, edge_candidates(m.info.refine, m.info.channel, channels, m.cascade.window, m.info.margin), decisions,
                        groups, counts, ms.edge_candidates);
       if (m.info.marker_share > 0) {  // after the edge regions: `guessed` below counts on it
-        marker_boxes = marker_regions(channels.get(Channel::kCb), channels.get(Channel::kGrey));
+        marker_boxes = marker_regions(channels);
         add_edge_regions(m, marker_windows(marker_boxes, bgr.size(), m.info.marker_share, prior.get(), m.cascade.window,
                                            m.info.margin),
                          decisions, groups, counts, ms.marker_candidates);

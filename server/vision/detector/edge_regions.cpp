@@ -116,21 +116,16 @@ std::vector<cv::Rect> windows_on(const std::vector<cv::Rect>& regions, cv::Size 
 
 }  // namespace
 
-std::vector<cv::Rect> edge_regions(const cv::Mat& chroma, const cv::Mat& grey, int min_height_px) {
-  CV_Assert(chroma.type() == CV_8UC1 && grey.type() == CV_8UC1 && grey.size() == chroma.size());
+std::vector<cv::Rect> edge_regions(FrameChannels& planes, Channel chroma, int min_height_px) {
   std::vector<cv::Rect> out;
-  const cv::Size small(chroma.cols / kFactor, chroma.rows / kFactor);
-  if (small.width < 2 || small.height < 2) return out;
-  thread_local cv::Mat plane, grey_small, mask;
-  area_resize(chroma, plane, small);
-  bool have_grey = false;
+  const cv::Mat& plane = planes.shrunk(chroma, kFactor);
+  if (plane.cols < 2 || plane.rows < 2) return out;
+  thread_local cv::Mat mask;
   for (const bool above : {false, true}) {
     colour_mask(plane, above, mask);
     const auto keep = [&](int label, const cv::Rect& b, int area) {
       if (b.height * kFactor < min_height_px || area < kMinFill * b.area()) return false;
-      if (!have_grey) area_resize(grey, grey_small, small);
-      have_grey = true;
-      return !on_dark_body(mask, label, b, grey_small);
+      return !on_dark_body(mask, label, b, planes.shrunk(Channel::kGrey, kFactor));
     };
     const auto found = regions_at_edge(mask, keep);
     out.insert(out.end(), found.begin(), found.end());
@@ -168,19 +163,27 @@ bool on_dark_body(const cv::Mat& labels, int label, const cv::Rect& box, const c
   return cv::countNonZero(around) > 0 && cv::mean(grey(near), around)[0] < kMinAround;
 }
 
-std::vector<cv::Rect> edge_region_windows(const cv::Mat& chroma, const cv::Mat& grey, cv::Size window, double margin) {
-  return windows_on(edge_regions(chroma, grey, 2 * window.height), chroma.size(), window, margin);
+std::vector<cv::Rect> edge_regions(const cv::Mat& chroma, const cv::Mat& grey, int min_height_px) {
+  FrameChannels planes = FrameChannels::of_planes(grey, {}, chroma);
+  return edge_regions(planes, Channel::kCb, min_height_px);
 }
 
-std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, DarkEdgeSearch search) {
-  CV_Assert(grey.type() == CV_8UC1 && cr.type() == CV_8UC1 && cb.type() == CV_8UC1 && cr.size() == grey.size() &&
-            cb.size() == grey.size());
-  const cv::Size small(grey.cols / kFactor, grey.rows / kFactor);
+std::vector<cv::Rect> edge_region_windows(FrameChannels& planes, Channel chroma, cv::Size window, double margin) {
+  return windows_on(edge_regions(planes, chroma, 2 * window.height), planes.get(chroma).size(), window, margin);
+}
+
+std::vector<cv::Rect> edge_region_windows(const cv::Mat& chroma, const cv::Mat& grey, cv::Size window, double margin) {
+  FrameChannels planes = FrameChannels::of_planes(grey, {}, chroma);
+  return edge_region_windows(planes, Channel::kCb, window, margin);
+}
+
+std::vector<cv::Rect> dark_edge_regions(FrameChannels& planes, DarkEdgeSearch search) {
+  const cv::Mat &g = planes.shrunk(Channel::kGrey, kFactor), &r = planes.shrunk(Channel::kCr, kFactor),
+                &b = planes.shrunk(Channel::kCb, kFactor);
+  CV_Assert(r.size() == g.size() && b.size() == g.size());
+  const cv::Size small = g.size();
   if (small.width < 2 || small.height < 2) return {};
-  thread_local cv::Mat g, r, b, mask;
-  area_resize(grey, g, small);
-  area_resize(cr, r, small);
-  area_resize(cb, b, small);
+  thread_local cv::Mat mask;
   mask.create(small, CV_8UC1);
   for (int y = 0; y < small.height; ++y) {
     const std::uint8_t *pg = g.ptr<std::uint8_t>(y), *pr = r.ptr<std::uint8_t>(y), *pb = b.ptr<std::uint8_t>(y);
@@ -192,35 +195,52 @@ std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, 
   return half_shown_regions(mask, kMinDarkHeightPx, search.taller_than_image, search.pieces_behind);
 }
 
-std::vector<cv::Rect> dark_edge_region_windows(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, cv::Size window,
-                                               double margin, DarkEdgeSearch search) {
-  return windows_on(dark_edge_regions(grey, cr, cb, search), grey.size(), window, margin);
+std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, DarkEdgeSearch search) {
+  FrameChannels planes = FrameChannels::of_planes(grey, cr, cb);
+  return dark_edge_regions(planes, search);
 }
 
-std::vector<cv::Rect> bright_edge_regions(const cv::Mat& chroma, int min_height_px) {
-  CV_Assert(chroma.type() == CV_8UC1);
-  const cv::Size small(chroma.cols / kFactor, chroma.rows / kFactor);
-  if (small.width < 2 || small.height < 2) return {};
-  thread_local cv::Mat plane, mask;
-  area_resize(chroma, plane, small);
+std::vector<cv::Rect> dark_edge_region_windows(FrameChannels& planes, cv::Size window, double margin, DarkEdgeSearch search) {
+  return windows_on(dark_edge_regions(planes, search), planes.get(Channel::kGrey).size(), window, margin);
+}
+
+std::vector<cv::Rect> dark_edge_region_windows(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, cv::Size window,
+                                               double margin, DarkEdgeSearch search) {
+  FrameChannels planes = FrameChannels::of_planes(grey, cr, cb);
+  return dark_edge_region_windows(planes, window, margin, search);
+}
+
+std::vector<cv::Rect> bright_edge_regions(FrameChannels& planes, Channel chroma, int min_height_px) {
+  const cv::Mat& plane = planes.shrunk(chroma, kFactor);
+  if (plane.cols < 2 || plane.rows < 2) return {};
+  thread_local cv::Mat mask;
   colour_mask(plane, true, mask);
   return half_shown_regions(mask, min_height_px, false, false);
 }
 
-std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size window, double margin) {
-  return windows_on(bright_edge_regions(chroma, window.height), chroma.size(), window, margin);
+std::vector<cv::Rect> bright_edge_regions(const cv::Mat& chroma, int min_height_px) {
+  FrameChannels planes = FrameChannels::of_planes({}, chroma, {});
+  return bright_edge_regions(planes, Channel::kCr, min_height_px);
 }
 
-std::vector<cv::Rect> edge_candidates(Refine refine, const cv::Mat& channel, FrameChannels& planes, cv::Size window,
-                                      double margin, DarkEdgeSearch search) {
+std::vector<cv::Rect> bright_edge_region_windows(FrameChannels& planes, Channel chroma, cv::Size window, double margin) {
+  return windows_on(bright_edge_regions(planes, chroma, window.height), planes.get(chroma).size(), window, margin);
+}
+
+std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size window, double margin) {
+  FrameChannels planes = FrameChannels::of_planes({}, chroma, {});
+  return bright_edge_region_windows(planes, Channel::kCr, window, margin);
+}
+
+std::vector<cv::Rect> edge_candidates(Refine refine, Channel channel, FrameChannels& planes, cv::Size window, double margin,
+                                      DarkEdgeSearch search) {
   switch (refine) {
     case Refine::kColour:
-      return edge_region_windows(channel, planes.get(Channel::kGrey), window, margin);
+      return edge_region_windows(planes, channel, window, margin);
     case Refine::kBlob:
-      return bright_edge_region_windows(channel, window, margin);
+      return bright_edge_region_windows(planes, channel, window, margin);
     case Refine::kDarkBlob:
-      return dark_edge_region_windows(planes.get(Channel::kGrey), planes.get(Channel::kCr), planes.get(Channel::kCb), window,
-                                      margin, search);
+      return dark_edge_region_windows(planes, window, margin, search);
     case Refine::kNone:
       break;
   }

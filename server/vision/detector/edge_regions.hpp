@@ -22,14 +22,19 @@
 
 namespace percept::vision {
 
-// The regions' boxes, in image pixels. `grey`: the frame's grey plane.
-// Both are read at a quarter of their size (exact 2x2 averages, twice).
+// The regions' boxes, in image pixels, of the frame's plane `chroma`; its
+// grey plane for the ring round them. Both are read at a quarter of their
+// size (FrameChannels::shrunk). Each search here also takes the planes
+// themselves, as a frame of them (FrameChannels::of_planes; the chroma as
+// Cb, or Cr for balls).
+std::vector<cv::Rect> edge_regions(FrameChannels& planes, Channel chroma, int min_height_px);
 std::vector<cv::Rect> edge_regions(const cv::Mat& chroma, const cv::Mat& grey, int min_height_px);
 
 // The windows a cascade of window `window` and crop margin `margin` would
 // have had on those regions (twice its window tall or more): each region's
 // object_crop, which may pass the image's edge. Detector and percept-train
 // (whose SVM stage learns from them) both take them from here.
+std::vector<cv::Rect> edge_region_windows(FrameChannels& planes, Channel chroma, cv::Size window, double margin);
 std::vector<cv::Rect> edge_region_windows(const cv::Mat& chroma, const cv::Mat& grey, cv::Size window, double margin);
 
 // Which robots cut by the image's edge dark_edge_regions gives, beyond
@@ -61,20 +66,25 @@ constexpr DarkEdgeSearch kTrainingEdgeSearch{false, false};
 // view: the datasets' difficult objects, which nobody must find, and where
 // a sliver's box rarely matches). Read at a quarter of the size, as
 // edge_regions; and the pieces of robots behind (search.pieces_behind).
+std::vector<cv::Rect> dark_edge_regions(FrameChannels& planes, DarkEdgeSearch search = {});
 std::vector<cv::Rect> dark_edge_regions(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb,
                                         DarkEdgeSearch search = {});
+std::vector<cv::Rect> dark_edge_region_windows(FrameChannels& planes, cv::Size window, double margin,
+                                               DarkEdgeSearch search = {});
 std::vector<cv::Rect> dark_edge_region_windows(const cv::Mat& grey, const cv::Mat& cr, const cv::Mat& cb, cv::Size window,
                                                double margin, DarkEdgeSearch search = {});
 
 // Balls cut by the image's edge likewise: the regions of a chroma plane
 // (the ball's Cr) at least 30 above neutral, at least the cascade's window
 // tall, showing at least half a ball as dark_edge_regions asks of robots.
+std::vector<cv::Rect> bright_edge_regions(FrameChannels& planes, Channel chroma, int min_height_px);
 std::vector<cv::Rect> bright_edge_regions(const cv::Mat& chroma, int min_height_px);
+std::vector<cv::Rect> bright_edge_region_windows(FrameChannels& planes, Channel chroma, cv::Size window, double margin);
 std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size window, double margin);
 
 // The candidates from regions at the image's edge for a model refined by
 // `refine`, of cascade window `window` and crop margin `margin` on its
-// `channel` of the frame whose planes are `planes`: colour (goals)
+// `channel` (grey, Cr or Cb) of the frame whose planes are `planes`: colour (goals)
 // edge_region_windows, blob (the ball) bright_edge_region_windows,
 // dark_blob (robots) dark_edge_region_windows, none none. Detector and
 // percept-train (whose SVM stage learns from them) both take them here;
@@ -84,8 +94,8 @@ std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size
 // 99.67 -> 99.33 % and 98.91 -> 98.71 %, false alarms on the second set
 // 0.010 -> 0.013 per frame), so the shipped one was trained without them;
 // and without the pieces of robots behind, which came after it.
-std::vector<cv::Rect> edge_candidates(Refine refine, const cv::Mat& channel, FrameChannels& planes, cv::Size window,
-                                      double margin, DarkEdgeSearch search = {});
+std::vector<cv::Rect> edge_candidates(Refine refine, Channel channel, FrameChannels& planes, cv::Size window, double margin,
+                                      DarkEdgeSearch search = {});
 
 // A robot's body is dark grey: within this of neutral in |Cr - 128| +
 // |Cb - 128| (the simulator's bodies are within 6; a blue goal is 50 off).

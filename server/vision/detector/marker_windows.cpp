@@ -7,7 +7,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision/detector/edge_regions.hpp"
-#include "vision/haar/area_resize.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 
 namespace percept::vision {
@@ -20,12 +19,15 @@ constexpr int kMinWallRows = 4;  // plane px: a wall twice a flat marker's heigh
 }  // namespace
 
 std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
-  CV_Assert(cb.type() == CV_8UC1 && grey.type() == CV_8UC1 && grey.size() == cb.size());
-  const cv::Size small(cb.cols / kFactor, cb.rows / kFactor);
+  FrameChannels planes = FrameChannels::of_planes(grey, {}, cb);
+  return marker_regions(planes);
+}
+
+std::vector<cv::Rect> marker_regions(FrameChannels& planes) {
+  const cv::Mat& c = planes.shrunk(Channel::kCb, kFactor);
+  const cv::Size small = c.size();
   if (small.width < 2 || small.height < 2) return {};
-  thread_local cv::Mat c, g, off, mask, around, neutral;
-  area_resize(cb, c, small);
-  bool have_grey = false;  // made on first use: most frames hold no marker candidate
+  thread_local cv::Mat off, mask, around, neutral;
   cv::absdiff(c, cv::Scalar::all(128), off);
   std::vector<cv::Rect> out;
   const auto found = [&](const cv::Rect& b) { out.emplace_back(b.x * kFactor, b.y * kFactor, b.width * kFactor, b.height * kFactor); };
@@ -34,8 +36,7 @@ std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
     if (area < kMinArea || b.width < b.height) return false;
     // One cut by the image's edge is of no known width.
     if (b.x == 0 || b.y == 0 || b.br().x == small.width || b.br().y == small.height) return false;
-    if (!have_grey) area_resize(grey, g, small);
-    have_grey = true;
+    const cv::Mat& g = planes.shrunk(Channel::kGrey, kFactor);  // made on first use: most frames hold no marker candidate
     const cv::Rect near = ring_around(mask, l, b, around);
     // The ring's neutral pixels, most of it, are a face: grey enough.
     cv::compare(off(near), kMaxFaceChroma, neutral, cv::CMP_LT);

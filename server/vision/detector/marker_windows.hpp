@@ -18,6 +18,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "vision/detector/channel.hpp"
 #include "vision/detector/ground_prior.hpp"
 
 namespace percept::vision {
@@ -35,9 +36,10 @@ namespace percept::vision {
 // tall: a marker joined to a goal's wall of its colour, which is tall
 // where the marker is flat (second held-out set, 570 lux: a yellow robot
 // behind a yellow goal's side wall found, 99.38 -> 100 %). Read at half
-// the size.
+// the size (FrameChannels::shrunk); also from the planes themselves.
 constexpr double kMaxFaceGrey = 100;
 constexpr double kMaxFaceChroma = 12;
+std::vector<cv::Rect> marker_regions(FrameChannels& planes);
 std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey);
 
 // The window (of a cascade of window `window` and crop margin `margin`,
