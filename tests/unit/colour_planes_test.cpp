@@ -1,11 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <stdexcept>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
 #include "vision/detector/channel.hpp"
 #include "vision/detector/colour_planes.hpp"
+#include "vision/haar/area_resize.hpp"
 #include "vision/haar/compiled_cascade.hpp"
 #include "vision/haar/cpu_features.hpp"
 
@@ -82,6 +85,38 @@ TEST(FrameChannels, GivesEachChannelOfTheFrameItWasLastGiven) {
   EXPECT_EQ(differing(channels.get(Channel::kCb), b.cb), 0);
   EXPECT_EQ(differing(channels.get(Channel::kGrey), b.grey), 0);
   EXPECT_EQ(differing(channel_of(second, Channel::kCr), b.cr), 0);
+}
+
+// The shrunk planes are the planes area_resize'd, the quarter too though
+// made from the half (odd sizes included), and are the new frame's after
+// reset; a frame of planes gives them as well; Y has none.
+TEST(FrameChannels, ShrunkPlanesAreTheFramesPlanesAreaResized) {
+  for (const cv::Size size : {cv::Size(64, 48), cv::Size(643, 481), cv::Size(50, 30)}) {
+    cv::Mat bgr(size, CV_8UC3);
+    cv::randu(bgr, 0, 256);
+    cv::GaussianBlur(bgr, bgr, {3, 3}, 1);
+    FrameChannels channels(bgr);
+    const Reference r = by_opencv(bgr);
+    for (const auto& [c, plane] : {std::pair{Channel::kGrey, r.grey}, std::pair{Channel::kCr, r.cr}, std::pair{Channel::kCb, r.cb}}) {
+      for (const int factor : {4, 2}) {
+        cv::Mat want;
+        area_resize(plane, want, {size.width / factor, size.height / factor});
+        EXPECT_EQ(differing(channels.shrunk(c, factor), want), 0) << size << " by " << factor;
+      }
+    }
+  }
+  cv::Mat first(48, 64, CV_8UC3, cv::Scalar(10, 20, 30)), second(48, 64, CV_8UC3, cv::Scalar(200, 100, 50));
+  FrameChannels channels(first);
+  const int before = channels.shrunk(Channel::kGrey, 4).at<std::uint8_t>(0, 0);
+  channels.reset(second);
+  EXPECT_NE(channels.shrunk(Channel::kGrey, 4).at<std::uint8_t>(0, 0), before);
+  EXPECT_EQ(channels.shrunk(Channel::kGrey, 4).at<std::uint8_t>(0, 0), by_opencv(second).grey.at<std::uint8_t>(0, 0));
+  const Reference r = by_opencv(second);
+  FrameChannels planes = FrameChannels::of_planes(r.grey, r.cr, r.cb);
+  EXPECT_EQ(differing(planes.shrunk(Channel::kCb, 2), channels.shrunk(Channel::kCb, 2)), 0);
+  EXPECT_THROW(channels.shrunk(Channel::kY, 2), std::invalid_argument);
+  EXPECT_THROW(channels.shrunk(Channel::kGrey, 3), std::invalid_argument);
+  EXPECT_THROW(FrameChannels::of_planes(r.grey, cv::Mat(10, 10, CV_8UC1), r.cb), std::invalid_argument);
 }
 
 }  // namespace
