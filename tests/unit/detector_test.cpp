@@ -65,6 +65,15 @@ const Detection* detection_on(const std::vector<Detection>& found, const cv::Rec
   return it == found.end() ? nullptr : &*it;
 }
 
+// Every robot of `frame` at least half in view is one of `found`.
+void expect_robots_in_view_found(const sim::RenderedFrame& frame, const std::vector<Detection>& found) {
+  for (const auto& o : frame.objects) {
+    if (a_robot(o) && o.visible_fraction >= 0.5) {
+      EXPECT_NE(detection_on(found, o.box), nullptr) << o.box;
+    }
+  }
+}
+
 // The robot `pick` takes (robot_in_view) of image `index` of the dataset
 // of seed `seed`, at `lux`, is of team `truth`, and the shipped robot model
 // finds it and reports `reported` as its team ("": unknown).
@@ -422,11 +431,7 @@ TEST(Detector, ADarkBoxBeyondTheWallIsNoRobot) {
   const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
   const cv::Rect corner(0, 0, 60, 30);
   for (const Detection& x : found) EXPECT_LT((x.box & corner).area(), x.box.area() / 2) << x.box << " on the wall";
-  for (const auto& o : d.frame.objects) {
-    if (a_robot(o) && o.visible_fraction >= 0.5) {
-      EXPECT_NE(detection_on(found, o.box), nullptr) << o.box;
-    }
-  }
+  expect_robots_in_view_found(d.frame, found);
 }
 
 // A robot behind another at the image's top left corner (second held-out
@@ -442,11 +447,7 @@ TEST(Detector, ARobotBehindAnotherAtTheCornerIsFoundFromItsPieceOfTheEdgeRegion)
   ASSERT_NE(behind, nullptr);
   const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
   EXPECT_NE(detection_on(found, behind->box), nullptr) << behind->box;
-  for (const auto& o : d.frame.objects) {
-    if (a_robot(o) && o.visible_fraction >= 0.5) {
-      EXPECT_NE(detection_on(found, o.box), nullptr) << o.box;
-    }
-  }
+  expect_robots_in_view_found(d.frame, found);
 }
 
 // A robot half hidden behind another (second held-out set, seed 991,
