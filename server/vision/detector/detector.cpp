@@ -545,9 +545,10 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     }
     if (m.info.refine == Refine::kDarkBlob) trim_robots_behind(channel, out, first);
     if (m.team) read_teams(*m.team, bgr, team_windows, out, first, marker_boxes, m.info.marker_share);
-    if (m.info.refine == Refine::kDarkBlob) drop_robots_inside_front(out, first);
-    if (m.info.refine == Refine::kDarkBlob)
+    if (m.info.refine == Refine::kDarkBlob) {
+      drop_robots_inside_front(out, first);
       drop_robots_on_the_wall(out, first, channels.get(Channel::kGrey), channels.get(Channel::kCr), channels.get(Channel::kCb));
+    }
     if (m.info.one_per_team) merge_per_team(out, first);
     ms.post_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t2).count();
     if (stats) stats->push_back(std::move(ms));

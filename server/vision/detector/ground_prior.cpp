@@ -127,8 +127,9 @@ std::vector<std::pair<int, int>> GroundPrior::window_rows(double window_px, doub
   std::vector<std::pair<int, int>> out;
   const int last_top = image_rows_ + reach_px - static_cast<int>(std::ceil(window_px));
   // The object's bottom row for a window whose top is y is y + below,
-  // rounded as height_range rounds it, half away from zero (std::lround,
-  // a library call, cost half the time of this loop run once per scale).
+  // rounded as height_range rounds it, half away from zero: inline, since
+  // std::lround, a library call per row, was half of this loop's time
+  // (run once per scale and model).
   const double below = (window_px + object_px) / 2 - 1;
   const long rows = static_cast<long>(lo_.size());
   for (int y = -reach_px; y <= last_top; ++y) {
