@@ -429,8 +429,10 @@ std::shared_ptr<const GroundPrior> Detector::prior_for(std::size_t model, const 
   // this pose's, whatever the pan.
   auto p = std::make_shared<const GroundPrior>(camera, Profile{models_[model].info.shape, models_[model].info.object_size_cm}, *floor);
   const std::lock_guard lock(priors_mutex_);
-  if (priors_.size() > 512) priors_.clear();  // a bounded memory of recent poses
-  if (floors_.size() > 512) floors_.clear();
+  if (priors_.size() > 512) {  // a bounded memory of recent poses, forgotten together
+    priors_.clear();
+    floors_.clear();
+  }
   priors_.emplace(key, p);
   floors_.emplace(pose_key, floor);
   return p;
