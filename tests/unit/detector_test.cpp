@@ -450,6 +450,15 @@ TEST(Detector, ARobotBehindAnotherAtTheCornerIsFoundFromItsPieceOfTheEdgeRegion)
   expect_robots_in_view_found(d.frame, found);
 }
 
+// Two robots side by side behind a blue goal's side wall (second held-out
+// set, seed 991, image 553, 660 lux): the blue one's marker, a line two
+// rows tall, averages under the colour threshold at half size; found with
+// any of its four pixels (thin_marker_regions), its window finds the
+// robot, with its team. Both robots, each of its own team.
+TEST(Detector, ARobotWhoseMarkerIsAThinLineIsFoundByIt) {
+  EXPECT_EQ(robots_found_with_their_team(991, 553, 660, [](const auto&) { return true; }), 2);
+}
+
 // A robot half hidden behind another (second held-out set, seed 991,
 // image 876, 570 lux: 40x35 px in view, behind one of 73x66): a window too
 // small for it, on the part above the front robot's top face, scores

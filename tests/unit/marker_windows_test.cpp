@@ -23,6 +23,39 @@ struct Planes {
   }
 };
 
+// A blue marker seen nearly edge-on, two rows tall across two half-size
+// rows (odd first row): averaged with the face round it, each half-size
+// row falls under the colour threshold, so marker_regions misses it;
+// thin_marker_regions, any of four pixels, finds it. A marker
+// marker_regions finds is not found again; a yellow line is not sought.
+TEST(MarkerWindows, AThinMarkerMissedAtHalfSizeIsFoundByAnyOfItsFourPixels) {
+  Planes p;
+  cv::ellipse(p.grey, {300, 201}, {40, 10}, 0, 0, 360, cv::Scalar(60), cv::FILLED);  // the top face, dark
+  p.cb(cv::Rect(280, 201, 32, 2)).setTo(180);
+  EXPECT_TRUE(marker_regions(p.cb, p.grey).empty());
+  FrameChannels planes = FrameChannels::of_planes(p.grey, {}, p.cb);
+  const auto thin = thin_marker_regions(planes, marker_regions(planes));
+  ASSERT_EQ(thin.size(), 1u);
+  EXPECT_NEAR(thin[0].x, 280, 2);
+  EXPECT_NEAR(thin[0].width, 32, 3);
+  EXPECT_LE(thin[0].height, 4);
+
+  Planes whole;  // a blue marker seen from above
+  cv::ellipse(whole.grey, {200, 150}, {40, 16}, 0, 0, 360, cv::Scalar(85), cv::FILLED);
+  cv::ellipse(whole.cb, {200, 150}, {20, 8}, 0, 0, 360, cv::Scalar(190), cv::FILLED);
+  FrameChannels whole_planes = FrameChannels::of_planes(whole.grey, {}, whole.cb);
+  const auto found = marker_regions(whole_planes);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_TRUE(thin_marker_regions(whole_planes, found).empty());
+  EXPECT_EQ(thin_marker_regions(whole_planes, {}).size(), 1u) << "the same marker, when marker_regions' are not given";
+
+  Planes yellow;  // a thin yellow line: not searched (the carpet's noise would be yellow too)
+  cv::ellipse(yellow.grey, {300, 201}, {40, 10}, 0, 0, 360, cv::Scalar(60), cv::FILLED);
+  yellow.cb(cv::Rect(280, 201, 32, 2)).setTo(70);
+  FrameChannels yellow_planes = FrameChannels::of_planes(yellow.grey, {}, yellow.cb);
+  EXPECT_TRUE(thin_marker_regions(yellow_planes, {}).empty());
+}
+
 TEST(MarkerWindows, FindsAMarkerOnARobotsTopFaceOnly) {
   Planes p;
   p.robot_top({200, 150}, {20, 8});

@@ -492,6 +492,8 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
                        groups, counts, ms.edge_candidates);
       if (m.info.marker_share > 0) {  // after the edge regions: `guessed` below counts on it
         marker_boxes = marker_regions(channels);
+        const std::vector<cv::Rect> thin = thin_marker_regions(channels, marker_boxes);
+        marker_boxes.insert(marker_boxes.end(), thin.begin(), thin.end());
         add_edge_regions(m, marker_windows(marker_boxes, bgr.size(), m.info.marker_share, prior.get(), m.cascade.window,
                                            m.info.margin),
                          decisions, groups, counts, ms.marker_candidates);

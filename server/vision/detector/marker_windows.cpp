@@ -1,5 +1,6 @@
 #include "vision/detector/marker_windows.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -7,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vision/detector/edge_regions.hpp"
+#include "vision/haar/area_resize.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 
 namespace percept::vision {
@@ -16,14 +18,11 @@ constexpr int kFactor = 2;      // image px per plane px read
 constexpr int kMinArea = 3;     // plane px: a marker 12 image px in view or more
 constexpr int kMinWallRows = 4;  // plane px: a wall twice a flat marker's height or more
 
-}  // namespace
-
-std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
-  FrameChannels planes = FrameChannels::of_planes(grey, {}, cb);
-  return marker_regions(planes);
-}
-
-std::vector<cv::Rect> marker_regions(FrameChannels& planes) {
+// The markers among the regions of the half-size masks `mask_of(above,
+// mask)` makes, blue (above neutral) and yellow apart; a colour whose
+// mask_of returns false is not searched.
+template <typename MaskOf>
+std::vector<cv::Rect> markers_in(FrameChannels& planes, MaskOf mask_of) {
   const cv::Mat& c = planes.shrunk(Channel::kCb, kFactor);
   const cv::Size small = c.size();
   if (small.width < 2 || small.height < 2) return {};
@@ -77,7 +76,7 @@ std::vector<cv::Rect> marker_regions(FrameChannels& planes) {
   // Blue (above neutral) and yellow (below) apart: a marker of one colour
   // beside a goal's post of the other is a region of its own.
   for (const bool above : {true, false}) {
-    colour_mask(c, above, mask);
+    if (!mask_of(above, mask)) continue;
     // Each region flood-filled from its first pixel with a label of its
     // own (1..254): a frame has a few colourful regions, and finding and
     // filling them costs a fraction of labelling the whole plane
@@ -98,6 +97,42 @@ std::vector<cv::Rect> marker_regions(FrameChannels& planes) {
         }
       }
     }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<cv::Rect> marker_regions(const cv::Mat& cb, const cv::Mat& grey) {
+  FrameChannels planes = FrameChannels::of_planes(grey, {}, cb);
+  return marker_regions(planes);
+}
+
+std::vector<cv::Rect> marker_regions(FrameChannels& planes) {
+  const cv::Mat& c = planes.shrunk(Channel::kCb, kFactor);
+  return markers_in(planes, [&c](bool above, cv::Mat& mask) {
+    colour_mask(c, above, mask);
+    return true;
+  });
+}
+
+std::vector<cv::Rect> thin_marker_regions(FrameChannels& planes, const std::vector<cv::Rect>& markers) {
+  const cv::Mat& cb = planes.get(Channel::kCb);
+  const cv::Size small = planes.shrunk(Channel::kCb, kFactor).size();
+  std::vector<cv::Rect> out;
+  const auto blue_of_any_four = [&](bool above, cv::Mat& mask) {
+    if (!above) return false;
+    // A half-size pixel is blue if any of its four is: their blue mask's
+    // 2x2 average is not 0. (By OpenCV's threshold and area resize: a
+    // loop taking the greatest of the four took nearly three times as long.)
+    thread_local cv::Mat full, pooled;
+    colour_mask(cb, true, full);
+    area_resize(full, pooled, small);
+    cv::threshold(pooled, mask, 0, 255, cv::THRESH_BINARY);
+    return true;
+  };
+  for (const cv::Rect& t : markers_in(planes, blue_of_any_four)) {
+    if (std::none_of(markers.begin(), markers.end(), [&t](const cv::Rect& m) { return (m & t).area() > 0; })) out.push_back(t);
   }
   return out;
 }
