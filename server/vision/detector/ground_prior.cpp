@@ -73,12 +73,10 @@ FloorSamples::FloorSamples(const camera::CameraModel& camera, const Eigen::Isome
   const auto& k = camera.intrinsics();
   const int table = table_rows(k);
   for (double u : {0.0, k.cx_px, k.width_px - 1.0}) {
-    Column c;
-    c.u = u;
+    Column& c = columns_.emplace_back();
     for (double v = -0.5 * k.height_px; v < table + 0.5 * k.height_px; v += 8) {
-      c.rows.emplace_back(v, camera::pixel_to_plane(camera, robot_T_camera, {u, v}));
+      c.push_back(camera::pixel_to_plane(camera, robot_T_camera, {u, v}));
     }
-    columns_.push_back(std::move(c));
   }
 }
 
@@ -96,7 +94,7 @@ GroundPrior::GroundPrior(const camera::CameraModel& camera, const Profile& profi
     // Objects standing on the floor along this column, nearer and nearer:
     // (box bottom, box height), then read off at every bottom row.
     std::vector<std::pair<double, double>> seen;
-    for (const auto& [v, point] : column.rows) {
+    for (const auto& point : column) {
       const auto s = span_from(camera, floor.pose(), point, profile);
       if (s && s->bottom > s->top) seen.emplace_back(s->bottom, s->bottom - s->top);
     }

@@ -43,10 +43,8 @@ struct Profile {
 class FloorSamples {
  public:
   FloorSamples(const camera::CameraModel& camera, const Eigen::Isometry3d& robot_T_camera);
-  struct Column {
-    double u = 0;
-    std::vector<std::pair<double, std::optional<Eigen::Vector3d>>> rows;  // (image row, floor point)
-  };
+  // Per column, the floor points from the top row down.
+  using Column = std::vector<std::optional<Eigen::Vector3d>>;
   const std::vector<Column>& columns() const { return columns_; }
   const Eigen::Isometry3d& pose() const { return pose_; }
 
