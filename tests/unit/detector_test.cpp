@@ -459,6 +459,32 @@ TEST(Detector, ARobotWhoseMarkerIsAThinLineIsFoundByIt) {
   EXPECT_EQ(robots_found_with_their_team(991, 553, 660, [](const auto&) { return true; }), 2);
 }
 
+// Windows side by side (bottoms and sizes alike) are two objects at one
+// distance unless they overlap by IoU over kBesideOverlap; windows one
+// above the other that overlap as much are one object's, and the weaker
+// goes. (The two windows of second held-out image 392's robots, one half
+// behind the other: IoU 0.33.)
+TEST(Detector, WindowsSideBySideAreTwoObjectsWhereStackedOnesAreOne) {
+  const cv::Rect front(18, 92, 54, 54), beside(-2, 95, 47, 47), above(18, 66, 54, 54);
+  EXPECT_TRUE(side_by_side(front, beside));
+  EXPECT_FALSE(side_by_side(front, above)) << "bottoms 26 px apart";
+  EXPECT_FALSE(side_by_side(front, {18, 92 + 54 - 80, 80, 80})) << "sizes 1.48 apart";
+  const auto kept = [](const std::vector<cv::Rect>& windows) {
+    return suppress_overlaps(windows, {1.2, 0.6}, {2, 1}, {false, false});
+  };
+  EXPECT_EQ(kept({front, beside}), (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(kept({front, above}), (std::vector<std::size_t>{0})) << "stacked, IoU 0.35";
+  EXPECT_EQ(kept({front, {10, 92, 54, 54}}), (std::vector<std::size_t>{0})) << "side by side, IoU 0.74";
+}
+
+// Three robots side by side at one distance, the middle one half hidden
+// behind the nearest (second held-out set, seed 991, image 410, 780 lux:
+// its window overlaps the nearest one's by IoU 0.39): each is found, with
+// its team.
+TEST(Detector, RobotsSideBySideAreEachFound) {
+  EXPECT_EQ(robots_found_with_their_team(991, 410, 780, [](const auto&) { return true; }), 3);
+}
+
 // A robot half hidden behind another (second held-out set, seed 991,
 // image 876, 570 lux: 40x35 px in view, behind one of 73x66): a window too
 // small for it, on the part above the front robot's top face, scores

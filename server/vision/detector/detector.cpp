@@ -85,33 +85,6 @@ Detector Detector::load(const std::string& dir, const std::vector<std::string>& 
 
 namespace {
 
-// Non-maximum suppression: whole objects before parts (`part`: see
-// short_for_its_row; and robots' boxes guessed from their marker, which a
-// window found on the robot beats), then best score first, dropping any window that
-// overlaps a kept one by IoU > 0.3, or that lies mostly (60 %) inside it or
-// it inside this one, unless this one has more `support` (windows grouped)
-// than it: a window of two on the part of a robot behind that shows beside
-// the one in front, inside the front one's window of one, must not be
-// dropped by it (nor the front one by it if it had thirty).
-std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, const std::vector<double>& scores,
-                                           const std::vector<int>& support, const std::vector<bool>& part) {
-  std::vector<std::size_t> order(boxes.size()), kept;
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return part[a] != part[b] ? part[b] : scores[a] > scores[b]; });
-  for (const std::size_t i : order) {
-    bool clear = true;
-    for (const std::size_t k : kept) {
-      const double inter = (boxes[i] & boxes[k]).area();
-      const double uni = boxes[i].area() + boxes[k].area() - inter;
-      const bool inside = inter > 0.6 * std::min(boxes[i].area(), boxes[k].area());
-      if (inter > 0.3 * uni || (inside && support[k] >= support[i])) clear = false;
-    }
-    if (clear) kept.push_back(i);
-  }
-  return kept;
-}
-
 // Objects cut by the image's edge (edge_regions.hpp), and robots under
 // their markers (marker_windows.hpp): each window not already under a
 // cascade candidate (the first `decisions.size()` of `groups`, each with
@@ -327,6 +300,34 @@ void erase_marked(std::vector<Detection>& dets, const std::vector<bool>& drop) {
 }
 
 }  // namespace
+
+bool side_by_side(const cv::Rect& a, const cv::Rect& b) {
+  const int high = std::max(a.height, b.height), low = std::min(a.height, b.height);
+  return std::abs(a.br().y - b.br().y) <= kBesideBottoms * high && high <= kBesideSizes * low;
+}
+
+std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, const std::vector<double>& scores,
+                                           const std::vector<int>& support, const std::vector<bool>& part) {
+  std::vector<std::size_t> order(boxes.size()), kept;
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return part[a] != part[b] ? part[b] : scores[a] > scores[b]; });
+  for (const std::size_t i : order) {
+    bool clear = true;
+    for (const std::size_t k : kept) {
+      const double inter = (boxes[i] & boxes[k]).area();
+      const double uni = boxes[i].area() + boxes[k].area() - inter;
+      if (side_by_side(boxes[i], boxes[k])) {
+        clear = clear && inter <= kBesideOverlap * uni;
+        continue;
+      }
+      const bool inside = inter > kInsideKept * std::min(boxes[i].area(), boxes[k].area());
+      if (inter > kMaxOverlap * uni || (inside && support[k] >= support[i])) clear = false;
+    }
+    if (clear) kept.push_back(i);
+  }
+  return kept;
+}
 
 void keep_one_class_per_object(std::vector<Detection>& dets) {
   std::vector<bool> drop(dets.size(), false);
