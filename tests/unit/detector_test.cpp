@@ -485,6 +485,27 @@ TEST(Detector, RobotsSideBySideAreEachFound) {
   EXPECT_EQ(robots_found_with_their_team(991, 410, 780, [](const auto&) { return true; }), 3);
 }
 
+// A robot behind another, seen wide above its top face (first held-out
+// set, seed 777, image 81, 800 lux: 78x43 px), draws two windows side by
+// side, one on each half; the half with the robot's marker centred on it
+// takes the other (join_halves): one robot, of its own team, not a half of
+// the wrong team and a false alarm.
+TEST(Detector, ARobotSeenWideInTwoHalvesIsOneRobot) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const DatasetImage d = dataset_image(777, 81, 800);
+  const auto* behind = robot_in_view(d.frame, [](const auto& o) { return o.box.y < 30; });
+  ASSERT_NE(behind, nullptr);
+  const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+  const Detection* it = detection_on(found, behind->box);
+  ASSERT_NE(it, nullptr) << behind->box;
+  EXPECT_EQ(it->team, "yellow");
+  const auto on_it = std::count_if(found.begin(), found.end(), [&](const Detection& x) {
+    return behind->box.contains({x.box.x + x.box.width / 2, x.box.y + x.box.height / 2});
+  });
+  EXPECT_EQ(on_it, 1);
+  expect_robots_in_view_found(d.frame, found);
+}
+
 // A robot half hidden behind another (second held-out set, seed 991,
 // image 876, 570 lux: 40x35 px in view, behind one of 73x66): a window too
 // small for it, on the part above the front robot's top face, scores

@@ -191,6 +191,15 @@ void trim_robots_behind(const cv::Mat& grey, std::vector<Detection>& dets, std::
 // have theirs.
 constexpr double kMarkerFit = 0.4, kMarkerCentre = 0.2, kFlatMarkerFit = 0.3;
 constexpr int kFlatMarkerPx = 2;
+// Whether marker `m` could be the marker of a robot boxed `box` (the first
+// three conditions above).
+bool marker_fits(const cv::Rect& m, const cv::Rect& box, double share) {
+  const cv::Point c(m.x + m.width / 2, m.y + m.height / 2);
+  if (c.x < box.x || c.x >= box.br().x || m.br().y <= box.y || c.y > box.y + box.height / 2) return false;
+  if (std::abs(m.x + m.width / 2.0 - (box.x + box.width / 2.0)) > kMarkerCentre * box.width) return false;
+  const double low = m.height <= kFlatMarkerPx ? kFlatMarkerFit : 1 - kMarkerFit;
+  return m.width / share >= low * box.width && m.width / share <= (1 + kMarkerFit) * box.width;
+}
 std::vector<std::optional<cv::Rect>> own_markers(const std::vector<Detection>& dets, std::size_t first,
                                                  const std::vector<cv::Rect>& markers, double share) {
   std::vector<std::optional<cv::Rect>> own(dets.size() - first);
@@ -204,10 +213,7 @@ std::vector<std::optional<cv::Rect>> own_markers(const std::vector<Detection>& d
     std::optional<cv::Rect>& best = own[i - first];
     for (const cv::Rect& m : markers) {
       const cv::Point c(m.x + m.width / 2, m.y + m.height / 2);
-      if (c.x < box.x || c.x >= box.br().x || m.br().y <= box.y || c.y > box.y + box.height / 2) continue;
-      if (std::abs(m.x + m.width / 2.0 - (box.x + box.width / 2.0)) > kMarkerCentre * box.width) continue;
-      const double low = m.height <= kFlatMarkerPx ? kFlatMarkerFit : 1 - kMarkerFit;
-      if (m.width / share < low * box.width || m.width / share > (1 + kMarkerFit) * box.width) continue;
+      if (!marker_fits(m, box, share)) continue;
       bool hidden = false;
       for (std::size_t k = first; k < dets.size() && !hidden; ++k) {
         if (k == i || !in_front_of(dets[k], dets[i]) || !dets[k].box.contains(c)) continue;
@@ -218,6 +224,43 @@ std::vector<std::optional<cv::Rect>> own_markers(const std::vector<Detection>& d
     }
   }
   return own;
+}
+
+// Detections [first, end) (robots) that are halves of one robot: one
+// has its own marker (own_markers), the other, whose window stands
+// side_by_side with its window (`windows`, per detection from `first`)
+// and whose box overlaps its box, has none, and the marker fits their two
+// boxes together (marker_fits) as well: the first takes the union of the
+// two boxes, at the better confidence, and the other goes. A robot behind
+// another, seen wide above it, draws two windows side by side, each on a
+// half (first held-out set, 800 lux: one false alarm and one robot read
+// with the wrong team, from the half without the marker). Robots side by
+// side, each with its own marker or neither with one, stay apart.
+void join_halves(std::vector<Detection>& dets, std::vector<cv::Rect>& windows, std::size_t first,
+                 const std::vector<cv::Rect>& markers, double share) {
+  const auto own = own_markers(dets, first, markers, share);
+  std::vector<bool> drop(dets.size(), false);
+  for (std::size_t i = first; i < dets.size(); ++i) {
+    if (!own[i - first]) continue;
+    for (std::size_t k = first; k < dets.size(); ++k) {
+      if (k == i || drop[k] || own[k - first] || (dets[i].box & dets[k].box).empty()) continue;
+      if (!side_by_side(windows[i - first], windows[k - first])) continue;
+      const cv::Rect both = dets[i].box | dets[k].box;
+      if (!marker_fits(*own[i - first], both, share)) continue;
+      set_box(dets[i], both);
+      dets[i].confidence = std::max(dets[i].confidence, dets[k].confidence);
+      windows[i - first] |= windows[k - first];
+      drop[k] = true;
+    }
+  }
+  std::size_t n = first;
+  for (std::size_t i = first; i < dets.size(); ++i) {
+    if (drop[i]) continue;
+    windows[n - first] = windows[i - first];
+    dets[n++] = dets[i];
+  }
+  dets.resize(n);
+  windows.resize(n - first);
 }
 
 // Each detection's team: from its marker where one is found on it
@@ -549,6 +592,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       team_windows.push_back(team_window(m, kept[i], d.box, bgr.size()));
     }
     if (m.info.refine == Refine::kDarkBlob) trim_robots_behind(channel, out, first);
+    if (m.info.marker_share > 0) join_halves(out, team_windows, first, marker_boxes, m.info.marker_share);
     if (m.team) read_teams(*m.team, bgr, team_windows, out, first, marker_boxes, m.info.marker_share);
     if (m.info.refine == Refine::kDarkBlob) {
       drop_robots_inside_front(out, first);

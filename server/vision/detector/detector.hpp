@@ -134,10 +134,10 @@ void merge_per_team(std::vector<Detection>& detections, std::size_t first);
 // partly hidden behind the other, unless they overlap by IoU over
 // kBesideOverlap: their windows overlap by 0.33 and 0.39 where a robot
 // stands half behind another, beside it (second held-out set, 780 lux:
-// 97.66 -> 98.83 %, two robots more, no false alarm more; first set: one
-// robot behind, seen wide above the one in front, found by two windows
-// side by side, one of them a false alarm now, the other read with the
-// wrong team). Returns the kept windows' indices, best first.
+// 97.66 -> 98.83 %, two robots more, no false alarm more). A robot seen
+// wide can draw two such windows, one on each half; Detector::detect
+// joins those again by the robot's marker (join_halves in detector.cpp).
+// Returns the kept windows' indices, best first.
 constexpr double kMaxOverlap = 0.3, kInsideKept = 0.6, kBesideOverlap = 0.4;
 std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, const std::vector<double>& scores,
                                            const std::vector<int>& support, const std::vector<bool>& part);
