@@ -221,6 +221,32 @@ TEST(RefineColour, OrangeBesideAYellowGoalIsNotOfIt) {
   EXPECT_TRUE(refine_colour(blue, cv::Rect(164, 30, 36, 40), {}, cr));
 }
 
+// A goal's post (the window on it), and in its rows a flat region of its
+// colour inside a robot's box (the robot's marker seen from the side,
+// ringed by the wall as much as by the dark top face): given the robots'
+// boxes, the marker joins no goal's box; a tall part of the goal's colour
+// inside the box (the goal seen between robots) still does.
+TEST(RefineColour, AFlatRegionInARobotsBoxIsItsMarkerNotAPartOfTheGoal) {
+  cv::Mat cb(120, 200, CV_8UC1, cv::Scalar(128));  // wall
+  cb.rowRange(92, 120).setTo(100);                 // carpet
+  cb(cv::Rect(8, 28, 16, 64)).setTo(55);           // the post
+  cb(cv::Rect(120, 40, 48, 8)).setTo(55);          // the marker
+  const cv::Rect window(0, 20, 40, 80), robot(112, 36, 64, 56);
+  FrameChannels planes = FrameChannels::of_planes({}, {}, cb);
+  const auto blind = refine_colour(planes, Channel::kCb, window, false, false);
+  ASSERT_TRUE(blind);
+  EXPECT_GT(blind->br().x, 160) << "without the robots the marker joins";
+  const auto r = refine_colour(planes, Channel::kCb, window, false, false, {robot});
+  ASSERT_TRUE(r);
+  expect_corners_near(*r, cv::Rect(8, 28, 16, 64), 4);
+  cb(cv::Rect(120, 40, 48, 8)).setTo(128);
+  cb(cv::Rect(128, 40, 24, 48)).setTo(55);  // a part of the goal, twice as tall as wide
+  planes = FrameChannels::of_planes({}, {}, cb);
+  const auto tall = refine_colour(planes, Channel::kCb, window, false, false, {robot});
+  ASSERT_TRUE(tall);
+  EXPECT_GT(tall->br().x, 148) << "a tall part joins";
+}
+
 TEST(RefineColour, CarpetWithALittleYellowInItIsNoGoal) {
   // Carpet (28 below neutral) and a small patch of a marker's yellow: the
   // part below neutral averages 32 off, a colour above neutral but not

@@ -276,6 +276,26 @@ TEST(Detector, AMarkerInsideARobotsBoxIsNoGoal) {
   }
 }
 
+// A blue goal's post at the image's left edge (first held-out set, seed
+// 777, image 865, 660 lux) and, 230 px right in its rows, a blue robot's
+// marker seen from the side, ringed by the wall behind as much as by the
+// dark top face: the goal model alone makes one goal of the two; with the
+// robots found (robots run first whatever the models' order) the marker,
+// flat and inside a robot's box, joins no goal.
+TEST(Detector, AMarkerInARobotsBoxJoinsNoGoalsPost) {
+  const Detector goals = Detector::load(PERCEPT_SOURCE_DIR "/models", {"goal"});
+  const Detector both = Detector::load(PERCEPT_SOURCE_DIR "/models", {"goal", "robot"});
+  const DatasetImage d = dataset_image(777, 865, 660);
+  const auto* robot = robot_in_view(d.frame, [](const auto& o) { return o.box.x > 200 && o.box.x < 300; });
+  ASSERT_NE(robot, nullptr);
+  const auto reaches_robot = [&](const Detection& x) { return x.cls == "goal" && !(x.box & robot->box).empty(); };
+  const auto alone = goals.detect(d.frame.image, DetectOptions{}, &d.pose);
+  EXPECT_TRUE(std::any_of(alone.begin(), alone.end(), reaches_robot)) << "post and marker as one goal";
+  const auto found = both.detect(d.frame.image, DetectOptions{}, &d.pose);
+  EXPECT_TRUE(std::none_of(found.begin(), found.end(), reaches_robot));
+  expect_robots_in_view_found(d.frame, found);
+}
+
 // A robot cut by the image's top right corner (first held-out set, seed
 // 777, image 848: 59x82 px in view, its marker out of it): the ground
 // prior, which expects a whole robot, gives the cascade no window on it;

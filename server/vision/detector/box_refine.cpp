@@ -136,7 +136,7 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
 }
 
 std::optional<cv::Rect> refine_colour(FrameChannels& planes, Channel chroma_channel, const cv::Rect& window, bool markers_apart,
-                                      bool orange_apart) {
+                                      bool orange_apart, const std::vector<cv::Rect>& robots) {
   const cv::Mat& chroma = planes.get(chroma_channel);
   const cv::Rect roi = window & cv::Rect({0, 0}, chroma.size());
   if (roi.width < 4 || roi.height < 4) return std::nullopt;
@@ -222,7 +222,9 @@ std::optional<cv::Rect> refine_colour(FrameChannels& planes, Channel chroma_chan
     if (stats.at<int>(i, cv::CC_STAT_AREA) * 4 < touched_area && region.height * 2 < rows.height) continue;
     const int top = std::max(region.y, rows.y), bottom = std::min(region.br().y, rows.br().y);
     if ((bottom - top) * 3 < std::min(region.height, rows.height)) continue;
-    if (on_body(i) || orange(i)) continue;
+    const auto marker_on = [&region](const cv::Rect& robot) { return (robot & region).area() >= kOnRobot * region.area(); };
+    const bool flat = region.width >= kFlatPart * region.height;
+    if (on_body(i) || orange(i) || (flat && std::any_of(robots.begin(), robots.end(), marker_on))) continue;
     grow(i);
   }
   return box;

@@ -77,8 +77,18 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
                                       const cv::Mat& red = {});
 // The same on a frame's planes (FrameChannels, which keeps the quarter
 // planes for all of a frame's candidates): `chroma`, and its grey with
-// `markers_apart`, its Cr with `orange_apart`.
+// `markers_apart`, its Cr with `orange_apart`. `robots`: the boxes of the
+// robots found in the frame. A region of the colour that is flat (at
+// least kFlatPart times as wide as tall) and lies mostly (kOnRobot of it)
+// inside one of them is that robot's marker, an ellipse seen from the
+// side, and joins no goal's box as one of its parts: its ring is half the
+// wall behind the robot's top rim, not dark (first held-out set, 660 lux:
+// a post and a marker 280 px apart had made one goal; goal false alarms
+// 0.013 -> 0.007 a frame, the same for a flatness of 2 to 5; without it,
+// a goal's part showing between two robots, inside one's box, was lost:
+// 970 lux 100 -> 94.7 %).
+constexpr double kFlatPart = 3, kOnRobot = 0.7;
 std::optional<cv::Rect> refine_colour(FrameChannels& planes, Channel chroma, const cv::Rect& window, bool markers_apart,
-                                      bool orange_apart);
+                                      bool orange_apart, const std::vector<cv::Rect>& robots = {});
 
 }  // namespace percept::vision

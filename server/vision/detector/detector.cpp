@@ -308,7 +308,7 @@ void read_teams(const TeamClassifier& team, const cv::Mat& bgr, const std::vecto
 // when it is empty, when colour refinement finds no colour there, or when
 // a blob in Cr is not orange (a false alarm).
 std::optional<cv::Rect> refined_box(const ClassModel& m, const cv::Rect& window, const cv::Rect& image, const cv::Mat& channel,
-                                    FrameChannels& channels) {
+                                    FrameChannels& channels, const std::vector<cv::Rect>& robots) {
   const cv::Rect box = object_box(window, m.info.margin) & image;
   if (box.empty()) return std::nullopt;
   switch (m.info.refine) {
@@ -320,7 +320,7 @@ std::optional<cv::Rect> refined_box(const ClassModel& m, const cv::Rect& window,
     case Refine::kDarkBlob:
       return refine_blob(channel, window, box, true).value_or(box);
     case Refine::kColour:
-      return refine_colour(channels, m.info.channel, window, true, true);
+      return refine_colour(channels, m.info.channel, window, true, true, robots);
     case Refine::kNone:
       break;
   }
@@ -491,8 +491,18 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
                                          : camera::CameraModel(camera_.intrinsics().resized(bgr.cols, bgr.rows));
   const cv::Rect image({0, 0}, bgr.size());
   std::vector<Detection> out;
-  if (stats) stats->clear();
-  for (const auto& m : models_) {
+  if (stats) stats->assign(models_.size(), {});
+  // Models refined by colour (goals) run last: their refinement keeps the
+  // markers of the robots found apart (refine_colour).
+  std::vector<std::size_t> order;
+  for (const bool colour : {false, true}) {
+    for (std::size_t i = 0; i < models_.size(); ++i) {
+      if ((models_[i].info.refine == Refine::kColour) == colour) order.push_back(i);
+    }
+  }
+  std::vector<cv::Rect> robots;  // the boxes of the robots found so far
+  for (const std::size_t index : order) {
+    const ClassModel& m = models_[index];
     ModelStats ms;
     ms.cls = m.info.cls;
     const auto t0 = std::chrono::steady_clock::now();
@@ -501,7 +511,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     so.outside = m.info.outside;
     std::shared_ptr<const GroundPrior> prior;
     if (o.ground_prior && pose && m.info.object_size_cm > 0) {
-      prior = prior_for(static_cast<std::size_t>(&m - models_.data()), camera, *pose);
+      prior = prior_for(index, camera, *pose);
       const double margin = m.info.margin, outside = m.info.outside;
       const double tol = o.prior_tolerance > 0   ? o.prior_tolerance
                          : m.info.size_spread > 0 ? m.info.size_spread + std::sqrt(std::max(1.0, o.scan.scale_factor)) - 1
@@ -570,13 +580,13 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     std::vector<std::optional<cv::Rect>> boxes(kept.size());
     std::vector<bool> part = guessed;
     for (std::size_t i = 0; parts_first && i < kept.size(); ++i) {
-      boxes[i] = refined_box(m, kept[i], image, channel, channels);
+      boxes[i] = refined_box(m, kept[i], image, channel, channels, robots);
       part[i] = part[i] || (boxes[i] && short_for_its_row(*prior, *boxes[i], image));
     }
     const std::size_t first = out.size();
     std::vector<cv::Rect> team_windows;  // per detection from `first`
     for (const std::size_t i : suppress_overlaps(kept, scores, support, part)) {
-      if (!parts_first) boxes[i] = refined_box(m, kept[i], image, channel, channels);
+      if (!parts_first) boxes[i] = refined_box(m, kept[i], image, channel, channels, robots);
       if (!boxes[i]) continue;
       Detection d;
       d.cls = m.info.cls;
@@ -600,7 +610,10 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     }
     if (m.info.one_per_team) merge_per_team(out, first);
     ms.post_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t2).count();
-    if (stats) stats->push_back(std::move(ms));
+    for (std::size_t i = first; i < out.size(); ++i) {
+      if (out[i].cls == "robot") robots.push_back(out[i].box);
+    }
+    if (stats) (*stats)[index] = std::move(ms);
   }
   keep_one_class_per_object(out);
   drop_goals_on_robots(out);
