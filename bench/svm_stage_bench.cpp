@@ -1,5 +1,6 @@
 // The detector's last stage, piece by piece: the window features (resize,
-// HOG, colour histogram), the RBF SVM's decision and the team classifier,
+// HOG, colour histogram), the RBF SVM's decision and the team classifier
+// (its features, and features and decision together),
 // per shipped model, on crops of a simulated 640x480 frame. Google Benchmark; run from the
 // repository root (or pass --models DIR first).
 //   svm_stage_bench [--models DIR (models)] [benchmark flags]
@@ -71,9 +72,19 @@ void decision(benchmark::State& state, const std::string& model) {
   state.SetLabel(std::to_string(svm.support_vectors()) + " support vectors");
 }
 
-void team(benchmark::State& state, const std::string& model) {
+vision::TeamClassifier team_of(const std::string& model) {
   vision::TeamClassifier t;
   t.load(model_file(model, "team.yml.gz"));
+  return t;
+}
+
+void team_features(benchmark::State& state, const std::string& model) {
+  const vision::TeamClassifier t = team_of(model);
+  over_windows(state, crops({40, 40}), [&](const cv::Mat& w) { return t.features(w); });
+}
+
+void team(benchmark::State& state, const std::string& model) {
+  const vision::TeamClassifier t = team_of(model);
   over_windows(state, crops({40, 40}), [&](const cv::Mat& w) { return t.classify(w); });
 }
 
@@ -98,6 +109,7 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("SvmFeatures/" + m).c_str(), features, m);
     benchmark::RegisterBenchmark(("SvmDecision/" + m).c_str(), decision, m);
     if (std::filesystem::exists(model_file(m, "team.yml.gz"))) {
+      benchmark::RegisterBenchmark(("TeamFeatures/" + m).c_str(), team_features, m);
       benchmark::RegisterBenchmark(("TeamClassify/" + m).c_str(), team, m);
     }
   }
