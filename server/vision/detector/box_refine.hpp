@@ -83,7 +83,7 @@ std::optional<cv::Rect> refine_colour(const cv::Mat& chroma, const cv::Rect& win
 // inside one of them is that robot's marker, an ellipse seen from the
 // side, and joins no goal's box as one of its parts: its ring is half the
 // wall behind the robot's top rim, not dark (first held-out set, 660 lux:
-// a post and a marker 280 px apart had made one goal; goal false alarms
+// a post and a marker 230 px apart had made one goal; goal false alarms
 // 0.013 -> 0.007 a frame, the same for a flatness of 2 to 5; without it,
 // a goal's part showing between two robots, inside one's box, was lost:
 // 970 lux 100 -> 94.7 %).

@@ -132,7 +132,7 @@ void merge_per_team(std::vector<Detection>& detections, std::size_t first);
 // must not be dropped by it (nor the front one by it if it had thirty).
 // Two windows side_by_side, though, are two objects at one distance, one
 // partly hidden behind the other, unless they overlap by IoU over
-// kBesideOverlap: their windows overlap by 0.33 and 0.39 where a robot
+// kBesideOverlap (the inside rule is not asked of them): their windows overlap by 0.33 and 0.39 where a robot
 // stands half behind another, beside it (second held-out set, 780 lux:
 // 97.66 -> 98.83 %, two robots more, no false alarm more). A robot seen
 // wide can draw two such windows, one on each half; Detector::detect
