@@ -1,6 +1,6 @@
 # percept-eval: accuracy of detection models on labelled datasets. The
 # scoring rule is a library of its own so the unit tests check it.
-add_library(percept_eval_scoring STATIC detection_eval.cpp)
+add_library(percept_eval_scoring STATIC detection_eval.cpp explain.cpp)
 target_include_directories(percept_eval_scoring PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(percept_eval_scoring PUBLIC percept_detector percept_dataset PRIVATE percept_warnings)
 

@@ -26,6 +26,7 @@
 #include "settings/list.hpp"
 #include "eval_tool/colour_eval.hpp"
 #include "eval_tool/detection_eval.hpp"
+#include "eval_tool/explain.hpp"
 #include "vision/dataset/sim_manifest.hpp"
 #include "vision/detector/detect_settings.hpp"
 #include "vision/detector/detector.hpp"
@@ -120,7 +121,8 @@ int main(int argc, char** argv) {
   intrinsics.register_all(registry, "camera.");
   head.register_all(registry, "head.");
   cli::StandardOptions standard;
-  std::string command, dataset, models, classes, json, misses, draw, train, kernels = "linear,rbf,sigmoid,poly3", confidences;
+  std::string command, dataset, models, classes, json, misses, draw, train, kernels = "linear,rbf,sigmoid,poly3", confidences,
+      explain_image;
   bool compare = false;
   std::uint32_t colour_images = 200;
   registry.add("colour.train_images", &colour_images, "colour: training images sampled for pixels");
@@ -139,6 +141,10 @@ int main(int argc, char** argv) {
       ("errors", po::value(&misses)->value_name("FILE"), "detection: write each missed object, false alarm and robot of the wrong team (image, model, lux, box) as CSV")
       ("draw", po::value(&draw)->value_name("DIR"), "detection: write each image with an error into DIR, boxes drawn "
        "(white: found, red: missed, magenta: false alarm, yellow: wrong team; thin: what the detector reported)")
+      ("explain", po::value(&explain_image)->value_name("IMAGE"),
+       "detection: score only this image of the dataset (its file name, with or without the extension) and print "
+       "each model's candidates: where each came from, the SVM stage's decision, whether the suppression kept it, "
+       "its refined box and the labelled object it lies on")
       ("json", po::value(&json)->value_name("FILE"), "also write the figures as JSON");
   po::positional_options_description pos;
   pos.add("command", 1);
@@ -160,7 +166,15 @@ int main(int argc, char** argv) {
     if (dataset.empty() || models.empty()) throw std::invalid_argument("--dataset and --models are required");
     vision::Detector detector = vision::Detector::load(models, settings::split_list(classes));
     detector.set_camera(camera::CameraModel(intrinsics));
-    const auto images = vision::read_voc(dataset);
+    auto images = vision::read_voc(dataset);
+    if (!explain_image.empty()) {
+      const auto named = [&](const vision::VocImage& img) {
+        const fs::path p(img.image_path);
+        return p.filename() == explain_image || p.stem() == explain_image;
+      };
+      images.erase(std::remove_if(images.begin(), images.end(), [&](const auto& img) { return !named(img); }), images.end());
+      if (images.empty()) throw std::invalid_argument("--explain: no image " + explain_image + " in " + dataset);
+    }
     const auto facts = vision::read_sim_manifest(dataset);
     const vision::DetectOptions detect = detect_settings.options();
     std::map<Row, eval::Tally> tally;
@@ -190,8 +204,13 @@ int main(int argc, char** argv) {
       for (const auto& [label, svm] : variants) {
         vision::DetectOptions o = detect;
         o.svm_stage = svm;
+        o.candidates = !explain_image.empty();
         std::vector<vision::ModelStats> stats;
         const auto dets = detector.detect(bgr, o, pose ? &*pose : nullptr, &stats);
+        if (o.candidates) {
+          const std::string heading = img.image_path + " (" + lux + " lux, " + label + ")";
+          std::printf("%s\n", eval::explain(heading, img.objects, detector.models(), stats, dets).c_str());
+        }
         if (svm) {
           for (const double c : sweep) {  // the same detections, the less sure dropped (as DetectOptions::min_confidence)
             std::vector<vision::Detection> sure;

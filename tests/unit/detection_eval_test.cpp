@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "eval_tool/detection_eval.hpp"
+#include "eval_tool/explain.hpp"
 
 namespace percept::eval {
 namespace {
@@ -92,6 +93,39 @@ TEST(DetectionEval, ATeamIsNeededWhereTheMarkerShowsAndNeverWrong) {
   score(robot, truth, {detection("robot", {0, 300, 40, 40}, ""), detection("robot", {100, 300, 40, 40}, "blue")}, {}, t);
   EXPECT_EQ(t.false_alarms, 2);
   EXPECT_EQ(t.false_alarms_team_unknown, 1);
+}
+
+
+// percept-eval --explain's text: every labelled object, each candidate
+// with its source, window, support, decision and fate, its refined box
+// and the object it lies on, and the detections.
+TEST(Explain, NamesEachObjectCandidateAndDetection) {
+  const std::vector<vision::VocObject> truth{object("ball", {10, 10, 20, 20}),
+                                             object("teammate", {100, 50, 40, 40}, "yellow", -1, true)};
+  std::vector<vision::ClassModel> models(1);
+  models[0].info = model("ball", {"ball"});
+  vision::ModelStats stats;
+  vision::Candidate taken;
+  taken.window = {8, 8, 24, 24};
+  taken.support = 5;
+  taken.decision = 1.2;
+  taken.kept = true;
+  taken.box = cv::Rect(10, 10, 20, 20);
+  vision::Candidate region;
+  region.source = vision::Candidate::Source::kEdgeRegion;
+  region.window = {300, 0, 30, 30};
+  region.decision = -0.4;
+  stats.candidates = {taken, region};
+  auto found = detection("ball", {10, 10, 20, 20});
+  found.confidence = 0.9;
+  const std::string text = explain("img.png (800 lux)", truth, models, {stats}, {found});
+  EXPECT_NE(text.find("img.png (800 lux)\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("object 1: teammate yellow 100,50 40x40  (difficult"), std::string::npos) << text;
+  EXPECT_NE(text.find("ball: 2 candidates"), std::string::npos) << text;
+  EXPECT_NE(text.find("support   5  decision +1.200  kept  box 10,10 20x20  on object 0 (IoU 1.00)\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("edge region window 300,0 30x30"), std::string::npos) << text;
+  EXPECT_NE(text.find("decision -0.400  rejected by the SVM stage\n"), std::string::npos) << text << "on no object";
+  EXPECT_NE(text.find("detection 10,10 20x20 confidence 0.90  on object 0 (IoU 1.00)"), std::string::npos) << text;
 }
 
 }  // namespace

@@ -526,6 +526,31 @@ TEST(Detector, ARobotSeenWideInTwoHalvesIsOneRobot) {
   expect_robots_in_view_found(d.frame, found);
 }
 
+// With DetectOptions::candidates each model's stats list its candidates
+// and what became of them (percept-eval --explain prints them): on second
+// held-out image 410 (780 lux, three robots side by side) one window the
+// SVM stage rejects, not refined, and for each robot a kept candidate
+// whose refined box is on it; without the option, none.
+TEST(Detector, CandidatesTellWhatBecameOfEachWindow) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  const DatasetImage d = dataset_image(991, 410, 780);
+  DetectOptions o;
+  o.candidates = true;
+  std::vector<ModelStats> stats;
+  detector.detect(d.frame.image, o, &d.pose, &stats);
+  ASSERT_EQ(stats.size(), 1u);
+  const auto& c = stats[0].candidates;
+  EXPECT_EQ(static_cast<long>(c.size()), stats[0].cascade_accepted + stats[0].edge_candidates + stats[0].marker_candidates);
+  EXPECT_TRUE(std::any_of(c.begin(), c.end(), [](const Candidate& x) { return x.decision <= 0 && !x.kept && !x.box; }));
+  for (const cv::Rect& robot : boxes_of(d.frame, a_robot)) {
+    EXPECT_TRUE(std::any_of(c.begin(), c.end(), [&](const Candidate& x) {
+      return x.kept && x.box && eval::iou(*x.box, robot) >= 0.5;
+    })) << robot;
+  }
+  detector.detect(d.frame.image, DetectOptions{}, &d.pose, &stats);
+  EXPECT_TRUE(stats[0].candidates.empty());
+}
+
 // A robot half hidden behind another (second held-out set, seed 991,
 // image 876, 570 lux: 40x35 px in view, behind one of 73x66): a window too
 // small for it, on the part above the front robot's top face, scores

@@ -342,6 +342,34 @@ void erase_marked(std::vector<Detection>& dets, const std::vector<bool>& drop) {
   dets.resize(n);
 }
 
+// The candidates of one model in a frame (Candidate): `groups` with
+// their `counts` and `decisions` (the last ms.edge_candidates +
+// ms.marker_candidates of them from regions and markers, in that order),
+// and of those taken (`group_of` each one's group) whether a part, their
+// refined boxes and which passed the suppression (`survivors`).
+std::vector<Candidate> candidates_of(const std::vector<cv::Rect>& groups, const std::vector<int>& counts,
+                                     const std::vector<double>& decisions, const ModelStats& ms,
+                                     const std::vector<std::size_t>& group_of, const std::vector<bool>& part,
+                                     const std::vector<std::optional<cv::Rect>>& boxes, const std::vector<std::size_t>& survivors) {
+  std::vector<Candidate> out(groups.size());
+  const std::size_t markers_from = groups.size() - static_cast<std::size_t>(ms.marker_candidates);
+  const std::size_t regions_from = markers_from - static_cast<std::size_t>(ms.edge_candidates);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    out[g].source = g >= markers_from ? Candidate::Source::kMarker
+                    : g >= regions_from ? Candidate::Source::kEdgeRegion
+                                        : Candidate::Source::kCascade;
+    out[g].window = groups[g];
+    out[g].support = counts[g];
+    out[g].decision = decisions[g];
+  }
+  for (std::size_t i = 0; i < group_of.size(); ++i) {
+    out[group_of[i]].part = part[i];
+    out[group_of[i]].box = boxes[i];
+  }
+  for (const std::size_t i : survivors) out[group_of[i]].kept = true;
+  return out;
+}
+
 }  // namespace
 
 bool side_by_side(const cv::Rect& a, const cv::Rect& b) {
@@ -558,8 +586,10 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     std::vector<double> scores;
     std::vector<int> support;
     std::vector<bool> guessed;  // a box from a marker's size, not from a window found on the robot
+    std::vector<std::size_t> group_of;  // per kept candidate
     for (std::size_t g = 0; g < groups.size(); ++g) {
       if (decisions[g] > 0) {
+        group_of.push_back(g);
         kept.push_back(groups[g]);
         scores.push_back(decisions[g]);
         support.push_back(counts[g]);
@@ -585,7 +615,8 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     }
     const std::size_t first = out.size();
     std::vector<cv::Rect> team_windows;  // per detection from `first`
-    for (const std::size_t i : suppress_overlaps(kept, scores, support, part)) {
+    const std::vector<std::size_t> survivors = suppress_overlaps(kept, scores, support, part);
+    for (const std::size_t i : survivors) {
       if (!parts_first) boxes[i] = refined_box(m, kept[i], image, channel, channels, robots);
       if (!boxes[i]) continue;
       Detection d;
@@ -601,6 +632,7 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
       out.push_back(d);
       team_windows.push_back(team_window(m, kept[i], d.box, bgr.size()));
     }
+    if (o.candidates && stats) ms.candidates = candidates_of(groups, counts, decisions, ms, group_of, part, boxes, survivors);
     if (m.info.refine == Refine::kDarkBlob) trim_robots_behind(channel, out, first);
     if (m.info.marker_share > 0) join_halves(out, team_windows, first, marker_boxes, m.info.marker_share);
     if (m.team) read_teams(*m.team, bgr, team_windows, out, first, marker_boxes, m.info.marker_share);

@@ -73,8 +73,23 @@ struct Detection {
   double confidence = 0;
 };
 
+// One candidate window of a model in a frame and what became of it
+// (DetectOptions::candidates): percept-eval --explain prints them, to
+// tell why an object was missed or a false alarm made.
+struct Candidate {
+  enum class Source { kCascade, kEdgeRegion, kMarker };
+  Source source = Source::kCascade;
+  cv::Rect window;
+  int support = 1;        // windows grouped into it (1: a region's or a marker's)
+  double decision = 0;    // the SVM stage's (taken above 0); without it, the support
+  bool part = false;      // put after whole objects by the suppression
+  bool kept = false;      // past the suppression
+  std::optional<cv::Rect> box;  // its refined box, where it was refined (nullopt: dropped there, or not refined)
+};
+
 struct ModelStats {
   std::string cls;
+  std::vector<Candidate> candidates;  // with DetectOptions::candidates, in the SVM stage's order
   ScanStats scan;  // windows, flat ones, rejections per stage
   long cascade_accepted = 0;  // groups of overlapping accepted windows
   long svm_rejected = 0;      // of those groups and the edge candidates
@@ -115,6 +130,8 @@ struct DetectOptions {
   // Detections less sure than this are dropped (0..1; the SVM stage's own
   // threshold gives 0.5, so up to 0.5 it changes nothing).
   double min_confidence = 0;
+  // Each model's candidates in its ModelStats (Candidate), given stats.
+  bool candidates = false;
 };
 
 // Detections [first, end) of one model become one per team: the union of
