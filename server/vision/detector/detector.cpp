@@ -453,7 +453,7 @@ bool on_the_wall(const cv::Rect& box, const cv::Mat& grey, const cv::Mat& cr, co
   for (int y = strip.y; y < strip.br().y; ++y) {
     const auto *g = grey.ptr<std::uint8_t>(y), *r = cr.ptr<std::uint8_t>(y), *b = cb.ptr<std::uint8_t>(y);
     for (int x = strip.x; x < strip.br().x; ++x) {
-      wall += g[x] > kMinWallGrey && std::abs(r[x] - 128) + std::abs(b[x] - 128) < kMaxWallChroma;
+      wall += g[x] > kMinWallGrey && chroma_off_neutral(r[x], b[x]) < kMaxWallChroma;
     }
   }
   return wall >= kOnWall * strip.area();

@@ -198,8 +198,8 @@ void drop_robots_inside_front(std::vector<Detection>& detections, std::size_t fi
 
 // Whether a robot's box stands on the wall round the field rather than on
 // the floor: the strip under it (a quarter of its height, kWallStripMinRows
-// at least, inside the image) is nearly all (kOnWall) neutral (Cr and Cb
-// together under kMaxWallChroma off 128) and not dark (grey over
+// at least, inside the image) is nearly all (kOnWall) neutral
+// (chroma_off_neutral under kMaxWallChroma) and not dark (grey over
 // kMinWallGrey), as the wall is; under a robot on the field lie the
 // carpet, lines seen thin, the dark bodies and coloured goals in front.
 // Robot-like dark boxes beyond the wall show above it (second held-out

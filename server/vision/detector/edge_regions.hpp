@@ -97,12 +97,14 @@ std::vector<cv::Rect> bright_edge_region_windows(const cv::Mat& chroma, cv::Size
 std::vector<cv::Rect> edge_candidates(Refine refine, Channel channel, FrameChannels& planes, cv::Size window, double margin,
                                       DarkEdgeSearch search = {});
 
-// A robot's body is dark grey: within this of neutral in |Cr - 128| +
-// |Cb - 128| (the simulator's bodies are within 6; a blue goal is 50 off).
-// The team classifier reads markers off such pixels; dark_edge_regions
-// finds bodies by them.
+// How far a pixel's colour is from neutral grey: |Cr - 128| + |Cb - 128|.
+inline int chroma_off_neutral(int cr, int cb) { return std::abs(cr - 128) + std::abs(cb - 128); }
+// A robot's body is dark grey: within this of neutral (chroma_off_neutral;
+// the simulator's bodies are within 6; a blue goal is 50 off). The team
+// classifier reads markers off such pixels; dark_edge_regions finds
+// bodies by them.
 constexpr int kMaxBodyChroma = 24;
-inline bool body_grey(int cr, int cb) { return std::abs(cr - 128) + std::abs(cb - 128) <= kMaxBodyChroma; }
+inline bool body_grey(int cr, int cb) { return chroma_off_neutral(cr, cb) <= kMaxBodyChroma; }
 // A robot's body (grey 30-50 over 570-970 lux) is darker than this.
 constexpr int kMaxDarkGrey = 70;
 
