@@ -63,6 +63,10 @@ std::optional<Span> span_at(const camera::CameraModel& cam, const Eigen::Isometr
   return span_from(cam, pose, camera::pixel_to_plane(cam, pose, {u, contact_row}), p);
 }
 
+// `row` rounded half away from zero, as std::lround, inline: a library
+// call per row was half of window_rows' time (run once per scale and model).
+long nearest_row(double row) { return static_cast<long>(row < 0 ? row - 0.5 : row + 0.5); }
+
 // Rows below the image too: the bottoms of objects the image edge cuts.
 int table_rows(const camera::Intrinsics& k) { return k.height_px + k.height_px / 2; }
 
@@ -115,7 +119,7 @@ GroundPrior::GroundPrior(const camera::CameraModel& camera, const Profile& profi
 }
 
 std::optional<std::pair<double, double>> GroundPrior::height_range(double bottom_row) const {
-  const long v = std::lround(bottom_row);
+  const long v = nearest_row(bottom_row);
   if (v < 0 || v >= static_cast<long>(lo_.size()) || lo_[static_cast<std::size_t>(v)] < 0) return std::nullopt;
   return std::make_pair(lo_[static_cast<std::size_t>(v)], hi_[static_cast<std::size_t>(v)]);
 }
@@ -124,18 +128,10 @@ std::vector<std::pair<int, int>> GroundPrior::window_rows(double window_px, doub
                                                          int reach_px) const {
   std::vector<std::pair<int, int>> out;
   const int last_top = image_rows_ + reach_px - static_cast<int>(std::ceil(window_px));
-  // The object's bottom row for a window whose top is y is y + below,
-  // rounded as height_range rounds it, half away from zero: inline, since
-  // std::lround, a library call per row, was half of this loop's time
-  // (run once per scale and model).
-  const double below = (window_px + object_px) / 2 - 1;
-  const long rows = static_cast<long>(lo_.size());
+  const double below = (window_px + object_px) / 2 - 1;  // from a window's top to its object's bottom row
   for (int y = -reach_px; y <= last_top; ++y) {
-    const double b = y + below;
-    const long v = static_cast<long>(b < 0 ? b - 0.5 : b + 0.5);
-    if (v < 0 || v >= rows) continue;
-    const double lo = lo_[static_cast<std::size_t>(v)], hi = hi_[static_cast<std::size_t>(v)];
-    if (lo < 0 || object_px < lo / (1 + tolerance) || object_px > hi * (1 + tolerance)) continue;
+    const auto r = height_range(y + below);
+    if (!r || object_px < r->first / (1 + tolerance) || object_px > r->second * (1 + tolerance)) continue;
     if (!out.empty() && out.back().second == y - 1) {
       out.back().second = y;
     } else {
