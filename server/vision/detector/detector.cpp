@@ -226,6 +226,15 @@ std::vector<std::optional<cv::Rect>> own_markers(const std::vector<Detection>& d
   return own;
 }
 
+// The detections not marked, in their order.
+void erase_marked(std::vector<Detection>& dets, const std::vector<bool>& drop) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < dets.size(); ++i) {
+    if (!drop[i]) dets[n++] = dets[i];
+  }
+  dets.resize(n);
+}
+
 // Detections [first, end) (robots) that are halves of one robot: one
 // has its own marker (own_markers), the other, whose window stands
 // side_by_side with its window (`windows`, per detection from `first`)
@@ -253,14 +262,12 @@ void join_halves(std::vector<Detection>& dets, std::vector<cv::Rect>& windows, s
       drop[k] = true;
     }
   }
-  std::size_t n = first;
+  std::size_t n = 0;
   for (std::size_t i = first; i < dets.size(); ++i) {
-    if (drop[i]) continue;
-    windows[n - first] = windows[i - first];
-    dets[n++] = dets[i];
+    if (!drop[i]) windows[n++] = windows[i - first];
   }
-  dets.resize(n);
-  windows.resize(n - first);
+  windows.resize(n);
+  erase_marked(dets, drop);
 }
 
 // Each detection's team: from its marker where one is found on it
@@ -331,15 +338,6 @@ std::optional<cv::Rect> refined_box(const ClassModel& m, const cv::Rect& window,
 bool one_object(const cv::Rect& a, const cv::Rect& b) {
   const double inter = (a & b).area();
   return inter > 0.5 * (a.area() + b.area() - inter);
-}
-
-// The detections not marked, in their order.
-void erase_marked(std::vector<Detection>& dets, const std::vector<bool>& drop) {
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < dets.size(); ++i) {
-    if (!drop[i]) dets[n++] = dets[i];
-  }
-  dets.resize(n);
 }
 
 // The candidates of one model in a frame (Candidate): `groups` with
