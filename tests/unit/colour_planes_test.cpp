@@ -129,9 +129,11 @@ TEST(CpuFeatures, TheEnvironmentTurnsTheAvx2PathsOff) {
   const bool off = std::getenv("PERCEPT_NO_AVX2") != nullptr;
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
   EXPECT_EQ(avx2_enabled(), !off && __builtin_cpu_supports("avx2"));
+  EXPECT_EQ(fma_enabled(), avx2_enabled() && __builtin_cpu_supports("fma"));
 #endif
   if (off) {
     EXPECT_FALSE(avx2_enabled());
+    EXPECT_FALSE(fma_enabled());
     EXPECT_FALSE(colour_planes_vectorised());
     Cascade c;
     EXPECT_FALSE(CompiledCascade(c, 64).vectorised());

@@ -16,4 +16,15 @@ bool avx2_enabled() {
   return enabled;
 }
 
+bool fma_enabled() {
+  static const bool enabled = [] {
+#ifdef PERCEPT_AVX2_CODE
+    return avx2_enabled() && __builtin_cpu_supports("fma") != 0;
+#else
+    return false;
+#endif
+  }();
+  return enabled;
+}
+
 }  // namespace percept::vision

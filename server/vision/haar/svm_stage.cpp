@@ -9,6 +9,7 @@
 
 #include "vision/haar/area_resize.hpp"
 #include "vision/haar/model_file.hpp"
+#include "vision/haar/row_dots.hpp"
 
 namespace percept::vision {
 
@@ -114,7 +115,8 @@ void SvmStage::keep_decision_function() {
   cv::Mat alpha, index;
   rho_ = static_cast<float>(svm_->getDecisionFunction(0, alpha, index));
   gamma_ = static_cast<float>(svm_->getGamma());
-  sv_.resize(index.rows * index.cols, sv.cols);
+  // Each row padded with zeros to row_dots' stride.
+  sv_.setZero(index.rows * index.cols, static_cast<Eigen::Index>(row_dot_stride(static_cast<std::size_t>(sv.cols))));
   alpha_.resize(sv_.rows());
   for (int i = 0; i < sv_.rows(); ++i) {
     const int k = index.at<int>(i);
@@ -125,9 +127,12 @@ void SvmStage::keep_decision_function() {
 }
 
 double SvmStage::raw_decision(const cv::Mat& f) const {
-  const Eigen::Map<const Eigen::VectorXf> x(f.ptr<float>(), f.cols);
+  Eigen::VectorXf x = Eigen::VectorXf::Zero(sv_.cols());
+  std::copy(f.ptr<float>(), f.ptr<float>() + f.cols, x.data());
+  Eigen::VectorXf dots(sv_.rows());
+  row_dots(sv_.data(), static_cast<std::size_t>(sv_.rows()), static_cast<std::size_t>(sv_.cols()), x.data(), dots.data());
   // |x - sv|^2 = |x|^2 + |sv|^2 - 2 sv.x, clamped at 0 against rounding.
-  const Eigen::VectorXf d2 = ((sv_norm2_ - 2.0f * (sv_ * x)).array() + x.squaredNorm()).cwiseMax(0.0f);
+  const Eigen::VectorXf d2 = ((sv_norm2_ - 2.0f * dots).array() + x.squaredNorm()).cwiseMax(0.0f);
   return static_cast<double>(alpha_.dot((-gamma_ * d2.array()).exp().matrix())) - rho_;
 }
 

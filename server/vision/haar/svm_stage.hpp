@@ -67,7 +67,8 @@ class SvmStage {
  private:
   // The trained SVM's decision function, kept for evaluating it in one
   // matrix-vector product (cv::ml::SVM::predict takes five times longer
-  // for one window): sum_i alpha_i exp(-gamma |x - sv_i|^2) - rho.
+  // for one window): sum_i alpha_i exp(-gamma |x - sv_i|^2) - rho. The
+  // support vectors' rows are padded with zeros for row_dots.
   void keep_decision_function();
   double raw_decision(const cv::Mat& features) const;
 
