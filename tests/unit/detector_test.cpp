@@ -569,6 +569,47 @@ TEST(Detector, ARobotHalfHiddenIsFoundWholeNotByAWindowOnItsPart) {
   EXPECT_EQ(found.size(), 2u);
 }
 
+// A window on the top of a robot cut by the image's top lies inside the
+// window and the box of the robot's whole part in view: it is a part of
+// that box. Not a part: beside the box, of a box under twice its area, or
+// of a box taller than one robot (two, whose dark bodies join: the one
+// behind must stay).
+TEST(Detector, AWindowOnTheTopOfABoxItLiesInIsAPartOfIt) {
+  const cv::Rect top{451, -20, 51, 51}, whole{444, -16, 94, 94};
+  const cv::Rect top_box{451, 0, 51, 31}, whole_box{444, 0, 86, 78};
+  EXPECT_EQ(parts_of_bigger_boxes({top, whole}, {top_box, whole_box}), (std::vector<bool>{true, false}));
+  EXPECT_EQ(parts_of_bigger_boxes({top, whole}, {top_box, std::nullopt}), (std::vector<bool>{false, false}));
+  EXPECT_EQ(parts_of_bigger_boxes({top, whole}, {top_box, cv::Rect{444, 0, 60, 40}}), (std::vector<bool>{false, false}))
+      << "under twice its area";
+  EXPECT_EQ(parts_of_bigger_boxes({top, whole}, {top_box, cv::Rect{444, 0, 60, 140}}), (std::vector<bool>{false, false}))
+      << "two robots tall";
+  EXPECT_EQ(parts_of_bigger_boxes({{300, -20, 51, 51}, whole}, {cv::Rect{451, 0, 51, 31}, whole_box}),
+            (std::vector<bool>{false, false}))
+      << "its window apart";
+}
+
+// Robots under and over half in view, cut by the image's top, where a
+// window on their top scores higher in the SVM stage than the window on
+// all of them in view (second held-out set, seed 991: image 738, 570 lux,
+// a robot 77x59 px in view, 0.3 of it, behind one close in front; image
+// 291, 800 lux, 106x79 px, beside one): each is found by its whole box
+// (parts_of_bigger_boxes), not by the top's, which matched none.
+TEST(Detector, ARobotCutByTheTopIsFoundWholeNotByAWindowOnItsTop) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  for (const auto& [index, lux] : {std::pair{738, 570.0}, std::pair{291, 800.0}}) {
+    const DatasetImage d = dataset_image(991, static_cast<std::uint64_t>(index), lux);
+    const std::vector<cv::Rect> robots = boxes_of(d.frame, a_robot);
+    const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+    const auto cut = std::find_if(robots.begin(), robots.end(), [](const cv::Rect& r) { return r.y == 0 && r.x > 100; });
+    ASSERT_NE(cut, robots.end()) << index;
+    EXPECT_NE(detection_on(found, *cut), nullptr) << index << ": " << *cut;
+    for (const Detection& x : found) {
+      EXPECT_TRUE(std::any_of(robots.begin(), robots.end(), [&](const cv::Rect& r) { return eval::iou(x.box, r) >= 0.5; }))
+          << index << ": " << x.box << " is no robot's box";
+    }
+  }
+}
+
 // A robot behind another, cut by the image's top (first held-out set,
 // seed 777, image 877, 660 lux): in grey its body joins the one in front,
 // and its box had run down into that one's body, matching neither robot.

@@ -398,6 +398,19 @@ std::vector<std::size_t> suppress_overlaps(const std::vector<cv::Rect>& boxes, c
   return kept;
 }
 
+std::vector<bool> parts_of_bigger_boxes(const std::vector<cv::Rect>& windows, const std::vector<std::optional<cv::Rect>>& boxes) {
+  std::vector<bool> out(windows.size(), false);
+  for (std::size_t i = 0; i < windows.size(); ++i) {
+    for (std::size_t j = 0; j < windows.size() && boxes[i] && !out[i]; ++j) {
+      if (j == i || !boxes[j]) continue;
+      const cv::Rect &small = *boxes[i], &big = *boxes[j];
+      out[i] = (small & big).area() >= kInBiggerBox * small.area() && big.area() >= kBiggerBox * small.area() &&
+               big.height <= kOneRobotTall * big.width && (windows[i] & windows[j]).area() > kInsideKept * windows[i].area();
+    }
+  }
+  return out;
+}
+
 void keep_one_class_per_object(std::vector<Detection>& dets) {
   std::vector<bool> drop(dets.size(), false);
   for (std::size_t i = 0; i < dets.size(); ++i) {
@@ -610,6 +623,14 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     for (std::size_t i = 0; parts_first && i < kept.size(); ++i) {
       boxes[i] = refined_box(m, kept[i], image, channel, channels, robots);
       part[i] = part[i] || (boxes[i] && short_for_its_row(*prior, *boxes[i], image));
+    }
+    if (parts_first && m.info.refine == Refine::kDarkBlob) {
+      const std::vector<bool> of_bigger = parts_of_bigger_boxes(kept, boxes);
+      for (std::size_t i = 0; i < kept.size(); ++i) {
+        if (!of_bigger[i]) continue;
+        part[i] = true;
+        support[i] = 0;  // no windows of its own against the inside rule
+      }
     }
     const std::size_t first = out.size();
     std::vector<cv::Rect> team_windows;  // per detection from `first`

@@ -225,6 +225,26 @@ void drop_robots_on_the_wall(std::vector<Detection>& detections, std::size_t fir
 constexpr double kMinStandingHeight = 0.85;
 bool short_for_its_row(const GroundPrior& prior, const cv::Rect& box, const cv::Rect& image);
 
+// Which of a model's candidates (windows `windows`, refined boxes `boxes`,
+// nullopt for none) are on a part of an object another candidate boxes
+// whole: its window lies mostly (kInsideKept) inside the other's window,
+// its box lies kInBiggerBox inside the other's box, which is at least
+// kBiggerBox times its area and no taller than kOneRobotTall times its
+// width (one robot; a box taller than that is two robots one behind the
+// other, whose dark bodies join, and the one behind must stay). Such a
+// window, cut by the image's top, sees only the top of a robot cut there
+// and scores higher in the SVM stage than the window on all of it in view
+// (second held-out set, 570 lux, image 738: a box of IoU 0.33 with the
+// robot, a false alarm, beat one of 0.68; 800 lux, 291, the same).
+// Detector::detect puts such parts after whole objects, and their windows
+// count no support of their own against the inside rule of
+// suppress_overlaps (second held-out set: robot false alarms 0.007 ->
+// 0.004 a frame, 800 lux 99.39 -> 100 %; nothing else moved on any set,
+// for a bigger box of 2 to 2.5 times the area, inside 0.8 to 1.0 of it,
+// and no taller than 1.0 to 1.6 times its width).
+constexpr double kInBiggerBox = 0.9, kBiggerBox = 2, kOneRobotTall = 1.3;
+std::vector<bool> parts_of_bigger_boxes(const std::vector<cv::Rect>& windows, const std::vector<std::optional<cv::Rect>>& boxes);
+
 class Detector {
  public:
   // Loads <dir>/<model>/ for each model; throws std::runtime_error naming
