@@ -610,6 +610,26 @@ TEST(Detector, ARobotCutByTheTopIsFoundWholeNotByAWindowOnItsTop) {
   }
 }
 
+// Robots behind a yellow goal post (second held-out set, seed 991): image
+// 211, 660 lux, 52x49 px cut by the top, whose window the SVM stage had
+// rejected by 0.006 with the post through it, is found with its whole box;
+// image 150, 570 lux, under half in view, had given a false alarm, the
+// piece of it right of the post. With the posts bridged (posts.hpp) every
+// robot box is a robot's.
+TEST(Detector, ARobotBehindAGoalPostIsFoundWhole) {
+  const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
+  for (const auto& [index, lux] : {std::pair{211, 660.0}, std::pair{150, 570.0}}) {
+    const DatasetImage d = dataset_image(991, static_cast<std::uint64_t>(index), lux);
+    const std::vector<cv::Rect> robots = boxes_of(d.frame, a_robot);
+    const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
+    expect_robots_in_view_found(d.frame, found);
+    for (const Detection& x : found) {
+      EXPECT_TRUE(std::any_of(robots.begin(), robots.end(), [&](const cv::Rect& r) { return eval::iou(x.box, r) >= 0.5; }))
+          << index << ": " << x.box << " is no robot's box";
+    }
+  }
+}
+
 // A robot behind another, cut by the image's top (first held-out set,
 // seed 777, image 877, 660 lux): in grey its body joins the one in front,
 // and its box had run down into that one's body, matching neither robot.

@@ -8,6 +8,7 @@
 
 #include "settings/choice.hpp"
 #include "vision/detector/edge_regions.hpp"
+#include "vision/detector/posts.hpp"
 #include "vision/haar/area_resize.hpp"
 
 namespace percept::vision {
@@ -61,7 +62,8 @@ Refine parse_refine(const std::string& name) {
       "box refinement");
 }
 
-std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box, bool dark) {
+std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box, bool dark,
+                                    const cv::Mat& cb) {
   const cv::Rect roi = window & cv::Rect({0, 0}, channel.size());
   if (roi.width < 4 || roi.height < 4) return std::nullopt;
   const Shrunk part = shrunk_part(channel, roi);
@@ -71,6 +73,7 @@ std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& wind
   // Otsu splits anything, noise too: the two parts must differ clearly.
   if (cv::mean(px, mask)[0] - cv::mean(px, ~mask)[0] < kMinContrast) return std::nullopt;
   if (dark) mask = ~mask;
+  if (dark && !cb.empty()) bridge_posts(mask, shrunk_part(cb, roi).pixels, static_cast<int>(kMaxPostShare * mask.cols));
   const cv::Point centre = part.to_shrunk({window.x + window.width / 2, window.y + window.height / 2});
   cv::Rect found;
   if (cv::Rect({0, 0}, px.size()).contains(centre) && mask.at<std::uint8_t>(centre) != 0) {

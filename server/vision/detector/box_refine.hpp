@@ -26,8 +26,12 @@ Refine parse_refine(const std::string& name);
 // overlapping `box`; nullopt when there is none or it is implausible (the
 // bright part is under 30 grey levels above the rest, or its box overlaps
 // `box` by IoU under 0.3).
-// `dark`: the dark region instead (robots' bodies in grey).
-std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box, bool dark = false);
+// `dark`: the dark region instead (robots' bodies in grey); then `cb`, the
+// frame's Cb plane if given, bridges goal posts before the body
+// (bridge_posts, posts.hpp, up to kMaxPostShare of the window across), so
+// a robot behind one is boxed whole.
+std::optional<cv::Rect> refine_blob(const cv::Mat& channel, const cv::Rect& window, const cv::Rect& box, bool dark = false,
+                                    const cv::Mat& cb = {});
 
 // Orange lies below neutral in Cb as yellow does, but far higher in Cr:
 // regions of the yellow goals average Cr 142-143 at every illumination

@@ -15,6 +15,7 @@
 #include "vision/detector/edge_regions.hpp"
 #include "vision/detector/ground_prior.hpp"
 #include "vision/detector/marker_windows.hpp"
+#include "vision/detector/posts.hpp"
 #include "vision/haar/area_resize.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 #include "vision/haar/cascade_xml.hpp"
@@ -325,7 +326,7 @@ std::optional<cv::Rect> refined_box(const ClassModel& m, const cv::Rect& window,
       return blob;
     }
     case Refine::kDarkBlob:
-      return refine_blob(channel, window, box, true).value_or(box);
+      return refine_blob(channel, window, box, true, channels.get(Channel::kCb)).value_or(box);
     case Refine::kColour:
       return refine_colour(channels, m.info.channel, window, true, true, robots);
     case Refine::kNone:
@@ -576,7 +577,13 @@ std::vector<Detection> Detector::detect(const cv::Mat& bgr, const DetectOptions&
     const auto decide = [&] {       // the groups from decisions.size() on
       for (std::size_t g = decisions.size(); g < groups.size(); ++g) {
         // The cascade alone ranks its groups by how many windows agree.
-        decisions.push_back(o.svm_stage ? m.svm.decision(shrunk_window(bgr, groups[g], m.svm.window())) : counts[g]);
+        if (!o.svm_stage) {
+          decisions.push_back(counts[g]);
+          continue;
+        }
+        // Robots are read with the posts before them painted out (posts.hpp).
+        const cv::Mat w = shrunk_window(bgr, groups[g], m.svm.window());
+        decisions.push_back(m.svm.decision(m.info.refine == Refine::kDarkBlob ? posts_painted(w) : w));
       }
     };
     if (o.edge_regions && o.svm_stage) {

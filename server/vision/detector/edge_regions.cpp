@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/detector/posts.hpp"
 #include "vision/haar/area_resize.hpp"
 #include "vision/haar/cascade_trainer.hpp"
 
@@ -192,6 +193,7 @@ std::vector<cv::Rect> dark_edge_regions(FrameChannels& planes, DarkEdgeSearch se
       pm[x] = pg[x] < kMaxDarkGrey && body_grey(pr[x], pb[x]) ? 255 : 0;
     }
   }
+  if (search.bridge_posts) bridge_posts(mask, b, kMaxPostPx / kFactor);
   return half_shown_regions(mask, kMinDarkHeightPx, search.taller_than_image, search.pieces_behind);
 }
 

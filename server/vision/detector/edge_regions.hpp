@@ -51,8 +51,11 @@ struct DarkEdgeSearch {
   // one robot more; no false alarm more on any set; a drop of a third or a
   // fifth of the height: one false alarm more on one set).
   bool pieces_behind = true;
+  // Goal posts before a robot bridged (bridge_posts, posts.hpp, up to
+  // kMaxPostPx): the robot is one region, not two pieces.
+  bool bridge_posts = true;
 };
-constexpr DarkEdgeSearch kTrainingEdgeSearch{false, false};
+constexpr DarkEdgeSearch kTrainingEdgeSearch{false, false, false};
 
 // Robots cut by the image's edge likewise (the ground prior expects a
 // whole robot, and a window centred on the part in view holds the edge's
