@@ -4,9 +4,11 @@
 // vectors a window.
 //
 // With AVX2 and FMA (fma_enabled, cpu_features.hpp), four rows at a time
-// in eight float lanes with fused multiply-adds: 2-3 times faster than
-// Eigen's matrix-vector product in a baseline x86-64 build, which has SSE2
-// only. The sums are the same to float rounding, not to the bit (their
+// in eight float lanes with fused multiply-adds, where Eigen's
+// matrix-vector product in a baseline x86-64 build has SSE2 only: the
+// robot and ball SVM kernels 1.4-1.5 times faster (svm_stage_bench); the
+// goal's, 1.2 MB of support vectors, is bound by the cache's bandwidth
+// and no faster. The sums are the same to float rounding, not to the bit (their
 // order and the fused rounding differ): nothing downstream is compared bit
 // for bit, unlike the cascade's feature values.
 
