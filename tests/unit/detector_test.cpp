@@ -74,6 +74,16 @@ void expect_robots_in_view_found(const sim::RenderedFrame& frame, const std::vec
   }
 }
 
+// Every one of `found` is the box of a robot of `frame` (any share of it
+// in view): IoU 0.5 or more.
+void expect_each_a_robots_box(const sim::RenderedFrame& frame, const std::vector<Detection>& found) {
+  const std::vector<cv::Rect> robots = boxes_of(frame, a_robot);
+  for (const Detection& x : found) {
+    EXPECT_TRUE(std::any_of(robots.begin(), robots.end(), [&](const cv::Rect& r) { return eval::iou(x.box, r) >= 0.5; }))
+        << x.box << " is no robot's box";
+  }
+}
+
 // The robot `pick` takes (robot_in_view) of image `index` of the dataset
 // of seed `seed`, at `lux`, is of team `truth`, and the shipped robot model
 // finds it and reports `reported` as its team ("": unknown).
@@ -603,10 +613,8 @@ TEST(Detector, ARobotCutByTheTopIsFoundWholeNotByAWindowOnItsTop) {
     const auto cut = std::find_if(robots.begin(), robots.end(), [](const cv::Rect& r) { return r.y == 0 && r.x > 100; });
     ASSERT_NE(cut, robots.end()) << index;
     EXPECT_NE(detection_on(found, *cut), nullptr) << index << ": " << *cut;
-    for (const Detection& x : found) {
-      EXPECT_TRUE(std::any_of(robots.begin(), robots.end(), [&](const cv::Rect& r) { return eval::iou(x.box, r) >= 0.5; }))
-          << index << ": " << x.box << " is no robot's box";
-    }
+    SCOPED_TRACE(index);
+    expect_each_a_robots_box(d.frame, found);
   }
 }
 
@@ -620,13 +628,10 @@ TEST(Detector, ARobotBehindAGoalPostIsFoundWhole) {
   const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
   for (const auto& [index, lux] : {std::pair{211, 660.0}, std::pair{150, 570.0}}) {
     const DatasetImage d = dataset_image(991, static_cast<std::uint64_t>(index), lux);
-    const std::vector<cv::Rect> robots = boxes_of(d.frame, a_robot);
     const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
     expect_robots_in_view_found(d.frame, found);
-    for (const Detection& x : found) {
-      EXPECT_TRUE(std::any_of(robots.begin(), robots.end(), [&](const cv::Rect& r) { return eval::iou(x.box, r) >= 0.5; }))
-          << index << ": " << x.box << " is no robot's box";
-    }
+    SCOPED_TRACE(index);
+    expect_each_a_robots_box(d.frame, found);
   }
 }
 
@@ -637,13 +642,9 @@ TEST(Detector, ARobotBehindAGoalPostIsFoundWhole) {
 TEST(Detector, ARobotBehindAnotherIsBoxedByItsOwnBodyNotTheOneInFront) {
   const Detector detector = Detector::load(PERCEPT_SOURCE_DIR "/models", {"robot"});
   const DatasetImage d = dataset_image(777, 877, 660);
-  const std::vector<cv::Rect> robots = boxes_of(d.frame, a_robot);
   const auto found = detector.detect(d.frame.image, DetectOptions{}, &d.pose);
   ASSERT_GE(found.size(), 2u);
-  for (const Detection& x : found) {
-    EXPECT_TRUE(std::any_of(robots.begin(), robots.end(), [&](const cv::Rect& r) { return eval::iou(x.box, r) >= 0.5; }))
-        << x.box << " is no robot's box";
-  }
+  expect_each_a_robots_box(d.frame, found);
 }
 
 // A blue robot half hidden beside and behind others (second held-out set,
