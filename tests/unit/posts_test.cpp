@@ -41,6 +41,13 @@ TEST(Posts, AWideGapANeutralGapAndAGapAtTheEndStay) {
   EXPECT_EQ(cv::countNonZero(open), 34) << "no body on its far side";
 }
 
+TEST(Posts, AGapToADarkPixelOfAStrongColourStays) {
+  auto [dark, cb] = row_with_gap(6, kYellowCb);
+  cb.at<std::uint8_t>(0, 16) = 200;  // dark, but blue: a goal's shaded part
+  bridge_posts(dark, cb, 8);
+  EXPECT_EQ(cv::countNonZero(dark), 34);
+}
+
 TEST(Posts, BlurredEdgesOfAPostAreBridgedWithIt) {
   auto [dark, cb] = row_with_gap(6, kYellowCb);
   cb.at<std::uint8_t>(0, 10) = kNeutral;  // a blend of body and post at each side

@@ -41,7 +41,8 @@ void bridge_posts(cv::Mat& dark, const cv::Mat& cb, int max_run) {
       int end = start, coloured = 0;
       for (; end < dark.cols && m[end] == 0; ++end) coloured += std::abs(c[end] - 128) >= kMinColourChroma;
       const int run = end - start;
-      if (end < dark.cols && run <= max_run && 2 * coloured > run) std::fill(m + start, m + end, 255);
+      const auto neutral = [&](int at) { return std::abs(c[at] - 128) < kMinColourChroma; };
+      if (end < dark.cols && run <= max_run && 2 * coloured > run && neutral(start - 1) && neutral(end)) std::fill(m + start, m + end, 255);
       x = end;
     }
   }

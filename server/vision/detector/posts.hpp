@@ -15,7 +15,12 @@ namespace percept::vision {
 // In each row of the mask `dark` (8-bit, 0 or 255; a robot's body 255), a
 // gap of at most `max_run` px between two dark pixels, over half of whose
 // pixels are of a strong colour in `cb` (kMinColourChroma from neutral or
-// more: a yellow or blue post; the rest its blurred edges), is set to 255.
+// more: a yellow or blue post; the rest its blurred edges), is set to 255
+// when the two dark pixels are not of a strong colour themselves (a body
+// is grey; in the blob refinement, whose mask is the darker part of the
+// grey window, a blue goal's shaded parts are dark too: bridged to them,
+// the box of a robot before a blue goal ran on over it, second held-out
+// set 780 lux, 82 -> 96 px, IoU 0.90 -> 0.77).
 // `cb`: the Cb plane at the mask's size.
 void bridge_posts(cv::Mat& dark, const cv::Mat& cb, int max_run);
 
