@@ -19,7 +19,7 @@ add_executable(percept_unit_tests
   boost_test.cpp
   voc_test.cpp
   svm_stage_test.cpp
-  row_dots_test.cpp
+  support_rows_test.cpp
   posts_test.cpp
   ground_prior_test.cpp
   box_refine_test.cpp
@@ -40,5 +40,5 @@ gtest_discover_tests(percept_unit_tests DISCOVERY_TIMEOUT 30)
 # The vision tests again on the plain paths (vision/haar/cpu_features.hpp):
 # they must give the same answers as the AVX2 ones.
 add_test(NAME VisionWithoutAvx2
-  COMMAND percept_unit_tests --gtest_filter=CpuFeatures.*:ColourPlanes.*:FrameChannels.*:IntegralImage.*:HaarFeature.*:Cascade.*:CompiledCascade.*:RowDots.*:SvmStage.*:Detector.*:EdgeRegions.*:Posts.*:Refine*)
+  COMMAND percept_unit_tests --gtest_filter=CpuFeatures.*:ColourPlanes.*:FrameChannels.*:IntegralImage.*:HaarFeature.*:Cascade.*:CompiledCascade.*:SupportRows.*:SvmStage.*:Detector.*:EdgeRegions.*:Posts.*:Refine*)
 set_tests_properties(VisionWithoutAvx2 PROPERTIES ENVIRONMENT PERCEPT_NO_AVX2=1)

@@ -1,5 +1,5 @@
 # percept_haar: integral images and Haar-like features (the cascade's input).
-add_library(percept_haar STATIC integral_image.cpp haar_feature.cpp cascade.cpp cascade_xml.cpp compiled_cascade.cpp boost.cpp cascade_trainer.cpp detector.cpp svm_stage.cpp row_dots.cpp model_file.cpp area_resize.cpp cpu_features.cpp)
+add_library(percept_haar STATIC integral_image.cpp haar_feature.cpp cascade.cpp cascade_xml.cpp compiled_cascade.cpp boost.cpp cascade_trainer.cpp detector.cpp svm_stage.cpp support_rows.cpp model_file.cpp area_resize.cpp cpu_features.cpp)
 target_include_directories(percept_haar PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(percept_haar PUBLIC percept_opencv Eigen3::Eigen PRIVATE percept_warnings)
 # Feature values are OpenCV's single-precision products and sums, rounded

@@ -19,7 +19,7 @@ bool avx2_enabled() {
 bool fma_enabled() {
   static const bool enabled = [] {
 #ifdef PERCEPT_AVX2_CODE
-    return avx2_enabled() && __builtin_cpu_supports("fma") != 0;
+    return avx2_enabled() && __builtin_cpu_supports("fma") != 0 && __builtin_cpu_supports("f16c") != 0;
 #else
     return false;
 #endif

@@ -14,15 +14,17 @@
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
 #define PERCEPT_AVX2_CODE 1
 #define PERCEPT_AVX2 __attribute__((target("avx2")))
-// For AVX2 code with fused multiply-adds, called only where fma_enabled().
-#define PERCEPT_AVX2_FMA __attribute__((target("avx2,fma")))
+// For AVX2 code with fused multiply-adds and half-precision conversions,
+// called only where fma_enabled().
+#define PERCEPT_AVX2_FMA __attribute__((target("avx2,fma,f16c")))
 #endif
 
 namespace percept::vision {
 
 bool avx2_enabled();  // read once, on first use
-// AVX2 and FMA both (never without avx2_enabled()). Only paths that may
-// round otherwise than their plain twin take it: the SVM stage's kernel.
+// AVX2, FMA and F16C (never without avx2_enabled()). Only paths that may
+// round otherwise than their plain twin take it: the SVM stage's kernel
+// (support_rows.hpp).
 bool fma_enabled();
 
 }  // namespace percept::vision

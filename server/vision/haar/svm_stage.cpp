@@ -9,7 +9,7 @@
 
 #include "vision/haar/area_resize.hpp"
 #include "vision/haar/model_file.hpp"
-#include "vision/haar/row_dots.hpp"
+#include "vision/haar/support_rows.hpp"
 
 namespace percept::vision {
 
@@ -115,22 +115,28 @@ void SvmStage::keep_decision_function() {
   cv::Mat alpha, index;
   rho_ = static_cast<float>(svm_->getDecisionFunction(0, alpha, index));
   gamma_ = static_cast<float>(svm_->getGamma());
-  // Each row padded with zeros to row_dots' stride.
-  sv_.setZero(index.rows * index.cols, static_cast<Eigen::Index>(row_dot_stride(static_cast<std::size_t>(sv.cols))));
-  alpha_.resize(sv_.rows());
-  for (int i = 0; i < sv_.rows(); ++i) {
-    const int k = index.at<int>(i);
-    for (int j = 0; j < sv.cols; ++j) sv_(i, j) = sv.at<float>(k, j);
-    alpha_(i) = static_cast<float>(alpha.at<double>(i));
+  const auto n = static_cast<std::size_t>(index.rows * index.cols), columns = static_cast<std::size_t>(sv.cols);
+  std::vector<float> values(n * columns);
+  alpha_.resize(static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* row = sv.ptr<float>(index.at<int>(static_cast<int>(i)));
+    std::copy(row, row + columns, values.begin() + static_cast<long>(i * columns));
+    alpha_(static_cast<Eigen::Index>(i)) = static_cast<float>(alpha.at<double>(static_cast<int>(i)));
   }
-  sv_norm2_ = sv_.rowwise().squaredNorm();
+  sv_ = SupportRows(values.data(), n, columns);
+  sv_norm2_.resize(static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    float s = 0;
+    for (std::size_t j = 0; j < columns; ++j) s += sv_.at(i, j) * sv_.at(i, j);
+    sv_norm2_(static_cast<Eigen::Index>(i)) = s;
+  }
 }
 
 double SvmStage::raw_decision(const cv::Mat& f) const {
-  Eigen::VectorXf x = Eigen::VectorXf::Zero(sv_.cols());
+  Eigen::VectorXf x = Eigen::VectorXf::Zero(static_cast<Eigen::Index>(sv_.stride()));
   std::copy(f.ptr<float>(), f.ptr<float>() + f.cols, x.data());
-  Eigen::VectorXf dots(sv_.rows());
-  row_dots(sv_.data(), static_cast<std::size_t>(sv_.rows()), static_cast<std::size_t>(sv_.cols()), x.data(), dots.data());
+  Eigen::VectorXf dots(static_cast<Eigen::Index>(sv_.rows()));
+  sv_.dots(x.data(), dots.data());
   // |x - sv|^2 = |x|^2 + |sv|^2 - 2 sv.x, clamped at 0 against rounding.
   const Eigen::VectorXf d2 = ((sv_norm2_ - 2.0f * dots).array() + x.squaredNorm()).cwiseMax(0.0f);
   return static_cast<double>(alpha_.dot((-gamma_ * d2.array()).exp().matrix())) - rho_;
@@ -180,7 +186,11 @@ void SvmStage::load(const std::string& path) {
   }
   if (svm->getKernelType() != cv::ml::SVM::RBF) throw std::runtime_error(path + ": not an RBF SVM");
   next->svm_ = svm;
-  next->keep_decision_function();
+  try {
+    next->keep_decision_function();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path + ": support vectors: " + e.what());
+  }
   next->sign_ = fs["percept_decision_sign"].empty() ? 1.0 : static_cast<double>(fs["percept_decision_sign"]);
   next->threshold_ = fs["percept_threshold"].empty() ? 0.0 : static_cast<double>(fs["percept_threshold"]);
   *this = std::move(*next);

@@ -25,6 +25,8 @@
 #include <opencv2/ml.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include "vision/haar/support_rows.hpp"
+
 namespace percept::vision {
 
 // The feature window for a model window of this aspect (width / height)
@@ -67,14 +69,15 @@ class SvmStage {
  private:
   // The trained SVM's decision function, kept for evaluating it in one
   // matrix-vector product (cv::ml::SVM::predict takes five times longer
-  // for one window): sum_i alpha_i exp(-gamma |x - sv_i|^2) - rho. The
-  // support vectors' rows are padded with zeros for row_dots.
+  // for one window): sum_i alpha_i exp(-gamma |x - sv_i|^2) - rho, the
+  // support vectors in half precision (support_rows.hpp). Throws
+  // std::invalid_argument for support vectors beyond its range.
   void keep_decision_function();
   double raw_decision(const cv::Mat& features) const;
 
   std::shared_ptr<const cv::HOGDescriptor> hog_;
   int grey_bins_ = 0;
-  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> sv_;
+  SupportRows sv_;
   Eigen::VectorXf sv_norm2_, alpha_;
   float gamma_ = 0, rho_ = 0;
   cv::Ptr<cv::ml::SVM> svm_;
