@@ -119,6 +119,36 @@ double share_right(const SvmStage& svm, cv::RNG& rng) {
   return right / 100.0;
 }
 
+// Support vectors are kept in half precision (support_rows.hpp): a model
+// file whose support vectors lie beyond its range is not a model for these
+// features, and its error names it.
+TEST(SvmStage, SupportVectorsBeyondHalfPrecisionAreAnErrorNamingTheFile) {
+  const int n = SvmStage().features(cv::Mat(24, 24, CV_8UC3, cv::Scalar::all(0))).cols;
+  cv::Mat x(8, n, CV_32F), y(8, 1, CV_32S);
+  cv::RNG rng(3);
+  rng.fill(x, cv::RNG::UNIFORM, 0, 1);
+  for (int i = 0; i < 8; ++i) y.at<int>(i) = i % 2 == 0 ? 1 : -1;
+  x.row(0) *= 1e6;  // far beyond 65504
+  auto svm = cv::ml::SVM::create();
+  svm->setKernel(cv::ml::SVM::RBF);
+  svm->train(x, cv::ml::ROW_SAMPLE, y);
+  const std::string path = ::testing::TempDir() + "huge_svm_" + std::to_string(::getpid()) + ".yml";
+  {
+    cv::FileStorage fs(path, cv::FileStorage::WRITE);
+    svm->write(fs);
+  }
+  SvmStage stage;
+  try {
+    stage.load(path);
+    FAIL() << "loaded support vectors of 1e6";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("half precision"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(stage.trained()) << "a failed load leaves the stage as it was";
+  std::filesystem::remove(path);
+}
+
 TEST(SvmStage, TheGreyHistogramTellsADarkBodyFromALightOneOfTheSameShape) {
   EXPECT_THROW(SvmStage(cv::Size(24, 24), 1), std::invalid_argument);
   EXPECT_THROW(SvmStage(cv::Size(24, 24), 33), std::invalid_argument);
