@@ -129,7 +129,7 @@ TEST(CpuFeatures, TheEnvironmentTurnsTheAvx2PathsOff) {
   const bool off = std::getenv("PERCEPT_NO_AVX2") != nullptr;
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
   EXPECT_EQ(avx2_enabled(), !off && __builtin_cpu_supports("avx2"));
-  EXPECT_EQ(fma_enabled(), avx2_enabled() && __builtin_cpu_supports("fma") && __builtin_cpu_supports("f16c"));
+  EXPECT_EQ(fma_enabled(), avx2_enabled() && __builtin_cpu_supports("fma") && f16c_supported());
 #endif
   if (off) {
     EXPECT_FALSE(avx2_enabled());

@@ -26,5 +26,8 @@ bool avx2_enabled();  // read once, on first use
 // round otherwise than their plain twin take it: the SVM stage's kernel
 // (support_rows.hpp).
 bool fma_enabled();
+// Whether the processor converts half precision (F16C), whatever the
+// environment says.
+bool f16c_supported();
 
 }  // namespace percept::vision
