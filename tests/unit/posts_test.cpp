@@ -24,13 +24,13 @@ std::pair<cv::Mat, cv::Mat> row_with_gap(int gap, std::uint8_t gap_cb) {
 
 TEST(Posts, ANarrowColouredGapBetweenBodyPixelsIsBridged) {
   auto [dark, cb] = row_with_gap(6, kYellowCb);
-  bridge_posts(dark, cb, 8);
+  EXPECT_EQ(bridge_posts(dark, cb, 8), 6);
   EXPECT_EQ(cv::countNonZero(dark), 40);
 }
 
 TEST(Posts, AWideGapANeutralGapAndAGapAtTheEndStay) {
   auto [wide, wide_cb] = row_with_gap(9, kYellowCb);
-  bridge_posts(wide, wide_cb, 8);
+  EXPECT_EQ(bridge_posts(wide, wide_cb, 8), 0);
   EXPECT_EQ(cv::countNonZero(wide), 31) << "wider than the widest post";
   auto [carpet, carpet_cb] = row_with_gap(6, kNeutral);
   bridge_posts(carpet, carpet_cb, 8);

@@ -227,13 +227,16 @@ std::vector<std::optional<cv::Rect>> own_markers(const std::vector<Detection>& d
   return own;
 }
 
-// The detections not marked, in their order.
-void erase_marked(std::vector<Detection>& dets, const std::vector<bool>& drop) {
+// The items of `items` not marked, in their order; item i's mark is
+// drop[from + i] (a model's per-detection vectors pair with its
+// detections from `first`).
+template <class T>
+void erase_marked(std::vector<T>& items, const std::vector<bool>& drop, std::size_t from = 0) {
   std::size_t n = 0;
-  for (std::size_t i = 0; i < dets.size(); ++i) {
-    if (!drop[i]) dets[n++] = dets[i];
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (!drop[from + i]) items[n++] = items[i];
   }
-  dets.resize(n);
+  items.resize(n);
 }
 
 // Detections [first, end) (robots) that are halves of one robot: one
@@ -263,11 +266,7 @@ void join_halves(std::vector<Detection>& dets, std::vector<cv::Rect>& windows, s
       drop[k] = true;
     }
   }
-  std::size_t n = 0;
-  for (std::size_t i = first; i < dets.size(); ++i) {
-    if (!drop[i]) windows[n++] = windows[i - first];
-  }
-  windows.resize(n);
+  erase_marked(windows, drop, first);
   erase_marked(dets, drop);
 }
 

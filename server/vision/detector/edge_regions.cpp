@@ -190,7 +190,7 @@ std::vector<cv::Rect> dark_edge_regions(FrameChannels& planes, DarkEdgeSearch se
     const std::uint8_t *pg = g.ptr<std::uint8_t>(y), *pr = r.ptr<std::uint8_t>(y), *pb = b.ptr<std::uint8_t>(y);
     std::uint8_t* pm = mask.ptr<std::uint8_t>(y);
     for (int x = 0; x < small.width; ++x) {
-      pm[x] = pg[x] < kMaxDarkGrey && body_grey(pr[x], pb[x]) ? 255 : 0;
+      pm[x] = body_pixel(pg[x], pr[x], pb[x]) ? 255 : 0;
     }
   }
   if (search.bridge_posts) bridge_posts(mask, b, kMaxPostPx / kFactor);

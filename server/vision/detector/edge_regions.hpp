@@ -110,6 +110,8 @@ constexpr int kMaxBodyChroma = 24;
 inline bool body_grey(int cr, int cb) { return chroma_off_neutral(cr, cb) <= kMaxBodyChroma; }
 // A robot's body (grey 30-50 over 570-970 lux) is darker than this.
 constexpr int kMaxDarkGrey = 70;
+// A pixel of a robot's body: dark (under kMaxDarkGrey) and body_grey.
+inline bool body_pixel(int grey, int cr, int cb) { return grey < kMaxDarkGrey && body_grey(cr, cb); }
 
 // A strong colour in a chroma plane: this far from neutral (128) or more
 // (box refinement's refine_colour asks it of a goal's colour above

@@ -21,8 +21,8 @@ namespace percept::vision {
 // grey window, a blue goal's shaded parts are dark too: bridged to them,
 // the box of a robot before a blue goal ran on over it, second held-out
 // set 780 lux, 82 -> 96 px, IoU 0.90 -> 0.77).
-// `cb`: the Cb plane at the mask's size.
-void bridge_posts(cv::Mat& dark, const cv::Mat& cb, int max_run);
+// `cb`: the Cb plane at the mask's size. Returns the pixels set.
+int bridge_posts(cv::Mat& dark, const cv::Mat& cb, int max_run);
 
 // The widest post bridged: this share of the window across (the same
 // figures on every held-out set from 0.2 to 0.25; from 0.3, a robot more
@@ -32,11 +32,10 @@ void bridge_posts(cv::Mat& dark, const cv::Mat& cb, int max_run);
 constexpr double kMaxPostShare = 0.25;
 constexpr int kMaxPostPx = 20;
 
-// `bgr_window` with its posts between a robot's dark pixels (dark grey:
-// grey under kMaxDarkGrey, chroma body_grey; edge_regions.hpp; bridge_posts,
-// up to kMaxPostShare of it across) painted the body's colour (the pixel
-// left of each gap), as the SVM stage reads it: a copy where any post was
-// painted, else `bgr_window` itself.
+// `bgr_window` with its posts between a robot's dark pixels (body_pixel,
+// edge_regions.hpp; bridge_posts, up to kMaxPostShare of it across)
+// painted the body's colour (the pixel left of each gap), as the SVM stage
+// reads it: a copy where any post was painted, else `bgr_window` itself.
 cv::Mat posts_painted(const cv::Mat& bgr_window);
 
 }  // namespace percept::vision
