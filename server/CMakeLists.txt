@@ -1,4 +1,6 @@
 add_subdirectory(capture)
+add_subdirectory(pipeline)
+add_subdirectory(net)
 add_subdirectory(vision)
 add_subdirectory(link)
 add_subdirectory(perceptd)

@@ -26,9 +26,8 @@ struct FirmwareSettings {
   // The CONFIG payload; throws std::invalid_argument if a value does not fit.
   pl_config to_config() const;
   // The angle a servo pulse stands for (the firmware's law, inverted).
-  double pulse_to_deg(std::uint16_t pulse_us) const {
-    return (static_cast<double>(pulse_us) - static_cast<double>(pulse_center_us)) / us_per_deg;
-  }
+  // (A double: pulses interpolated between two reports.)
+  double pulse_to_deg(double pulse_us) const { return (pulse_us - static_cast<double>(pulse_center_us)) / us_per_deg; }
 };
 
 struct LinkConfig {

@@ -25,6 +25,7 @@ void Config::register_all(settings::Registry& r) {
   r.add("head.fixed_tilt_deg", &head_fixed_tilt_deg, "that pose's tilt, degrees (positive down)");
   sim.register_all(r, "sim.");
   vision.register_all(r);
+  net.register_all(r);
 }
 
 }  // namespace percept::perceptd

@@ -7,8 +7,9 @@
 
 #include "camera/head_geometry.hpp"
 #include "link/link_config.hpp"
+#include "net/net_config.hpp"
 #include "live/sim_robot.hpp"
-#include "perceptd/vision_stage.hpp"
+#include "vision/stage/vision_stage.hpp"
 #include "settings/registry.hpp"
 
 namespace percept::perceptd {
@@ -31,7 +32,8 @@ struct Config {
   bool head_fixed = false;
   double head_fixed_pan_deg = 0, head_fixed_tilt_deg = 0;
   sim::SimRobotConfig sim;
-  VisionConfig vision;
+  vision::VisionConfig vision;
+  net::NetConfig net;  // net.*, commands.*
 
   // Registers every field; the registry keeps pointers into this object.
   void register_all(settings::Registry& registry);

@@ -1,35 +1,73 @@
 #include "perceptd/service.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <csignal>
-#include <atomic>
 #include <functional>
-#include <thread>
 #include <memory>
-#include <map>
-#include <mutex>
-#include <set>
-#include <string>
+#include <thread>
 #include <utility>  // Boost 1.74 Asio uses std::exchange without including it
 
 #include <boost/asio.hpp>
 #include <spdlog/spdlog.h>
 
-#include "capture/frame_source.hpp"
-#include "link/link.hpp"
-#include "live/sim_robot.hpp"
-#include "frame_text/names.hpp"
-#include "perceptd/vision_stage.hpp"
+#include "net/server.hpp"
+#include "perceptd/sources.hpp"
+#include "perceptd/status_line.hpp"
+#include "pipeline/latest_frame.hpp"
+#include "pipeline/pipeline.hpp"
+#include "vision/stage/vision_stage.hpp"
 
 namespace percept::perceptd {
 
 namespace asio = boost::asio;
 
+namespace {
+
+// The frame's own fields, from the context (before any stage adds to it).
+void frame_header(pipeline::FrameContext& c, std::uint32_t robot_id) {
+  auto& f = c.out;
+  f.set_frame_number(c.camera.number);
+  f.set_t_capture_us(c.camera.t_capture_us);
+  f.set_robot_id(robot_id);
+  f.set_image_width_px(static_cast<std::uint32_t>(c.camera.image.cols));
+  f.set_image_height_px(static_cast<std::uint32_t>(c.camera.image.rows));
+  if (c.head) {
+    f.mutable_head()->set_pan_deg(static_cast<float>(c.head->pan_deg));
+    f.mutable_head()->set_tilt_deg(static_cast<float>(c.head->tilt_deg));
+  }
+  if (c.ir) {
+    for (std::size_t i = 0; i < c.ir->size(); ++i) {
+      auto* r = f.add_ir();
+      r->set_sensor(static_cast<std::uint32_t>(i + 1));
+      r->set_range_cm(static_cast<float>((*c.ir)[i].range_cm));
+      r->set_valid((*c.ir)[i].valid);
+    }
+  }
+}
+
+// Frames per second over the time since the last call.
+class RateMeter {
+ public:
+  double rate(std::uint64_t count) {
+    const Micros now = monotonic_now_us();
+    const double r = now > since_us_ ? static_cast<double>(count - since_) * 1e6 / static_cast<double>(now - since_us_) : 0;
+    since_us_ = now;
+    since_ = count;
+    return r;
+  }
+
+ private:
+  Micros since_us_ = monotonic_now_us();
+  std::uint64_t since_ = 0;
+};
+
+}  // namespace
+
 RunStats Service::run(double duration_s) {
   asio::io_context io;
   RunStats stats;
   const Micros start = monotonic_now_us();
-
   asio::signal_set signals(io, SIGINT, SIGTERM);
   signals.async_wait([&](const boost::system::error_code& ec, int signo) {
     if (!ec) {
@@ -38,135 +76,81 @@ RunStats Service::run(double duration_s) {
     }
   });
 
-  // The simulated robot (firmware in simavr + simulated camera), a real
-  // camera, or none.
-  const camera::Intrinsics intrinsics = config_.camera.resized(static_cast<int>(config_.capture_width_px),
-                                                              static_cast<int>(config_.capture_height_px));
-  std::unique_ptr<sim::SimRobot> sim_robot;
-  std::unique_ptr<capture::FrameSource> external;
-  capture::FrameSource* source = nullptr;
-  link::LinkConfig link_config = config_.link;
-  if (config_.capture_source == "sim") {
-    sim_robot = std::make_unique<sim::SimRobot>(config_.sim, intrinsics, config_.head);
-    link_config.port = sim_robot->port();
-    source = &sim_robot->camera();
-  } else if (!config_.capture_source.empty()) {
-    external = capture::open_video_capture(config_.capture_source, intrinsics.width_px, intrinsics.height_px);
-    source = external.get();
+  Sources sources(config_);
+  capture::FrameSource* camera = sources.camera();
+  pipeline::Pipeline stages;
+  vision::VisionStage* vision = nullptr;
+  if (camera) {
+    auto v = std::make_unique<vision::VisionStage>(config_.vision, sources.intrinsics(), config_.head);
+    vision = v.get();
+    stages.add(std::move(v), config_.vision.enabled);
   }
 
-  // The IR/pan-tilt firmware, when a port is configured.
-  std::unique_ptr<link::Link> firmware;
-  if (!link_config.port.empty()) {
-    firmware = std::make_unique<link::Link>(link_config);
-    firmware->start();
+  std::unique_ptr<net::Server> server;
+  if (config_.net.enabled) {
+    server = std::make_unique<net::Server>(io, config_.net, config_.robot_id,
+                                           [&](double pan, double tilt) { return sources.move_head(pan, tilt); });
+    server->start();
+    spdlog::info("listening proto_port={} text_port={} udp_port={}{}", server->proto_port(), server->text_port(),
+                 server->udp_port(),
+                 config_.net.multicast.enabled
+                     ? fmt::format(" multicast={}:{}", config_.net.multicast.group, config_.net.multicast.port)
+                     : std::string());
   }
-  // The head the camera is on: what the firmware reports it applies (or,
-  // without firmware, the fixed pose when one is set).
-  const auto head_pose = [&]() -> std::optional<std::pair<double, double>> {
-    if (!firmware) {
-      if (!config_.head_fixed) return std::nullopt;
-      return std::pair{config_.head_fixed_pan_deg, config_.head_fixed_tilt_deg};
-    }
-    const auto s = firmware->latest();
-    if (!s) return std::nullopt;
-    return std::pair{link_config.firmware.pulse_to_deg(s->pan_pulse_us), link_config.firmware.pulse_to_deg(s->tilt_pulse_us)};
-  };
-  if (sim_robot) sim_robot->camera().set_head_source(head_pose);
 
-  // The detector (throws naming a missing or wrong model file).
-  std::unique_ptr<VisionStage> vision;
-  if (source && config_.vision.enabled) vision = std::make_unique<VisionStage>(config_.vision, intrinsics, config_.head);
-
-  // The camera thread (the paper's vision thread): each frame through the
-  // detector into the latest outgoing frame.
-  std::atomic<bool> capturing{source != nullptr};
-  std::atomic<std::uint64_t> frames{0};
-  std::mutex latest_mutex;
-  v1::Frame latest;
-  double detect_ms_sum = 0;
-  std::uint64_t detect_frames = 0;
-  std::map<std::string, int> seen;  // frames with each kind since the last status line
-  std::thread camera_thread;
-  if (source) {
+  // The camera thread only captures; the pipeline thread takes the newest.
+  pipeline::LatestFrame handover;
+  std::atomic<bool> running{true};
+  std::atomic<std::uint64_t> frames{0}, processed{0};
+  std::thread camera_thread, pipeline_thread;
+  SeenObjects seen;
+  if (camera) {
     camera_thread = std::thread([&] {
-      while (capturing) {
-        const auto f = source->next(std::chrono::milliseconds(100));
+      while (running) {
+        auto f = camera->next(std::chrono::milliseconds(100));
         if (!f) {
-          if (source->finished()) {
-            spdlog::info("camera finished source={} frames={} bad_frames={}", source->describe(), frames.load(),
-                         source->rejected());
-            if (config_.capture_stop_at_end) {
-              asio::post(io, [&] {
-                spdlog::info("stop reason=camera_finished");
-                io.stop();
-              });
-            }
-            break;
+          if (!camera->finished()) continue;
+          spdlog::info("camera finished source={} frames={} bad_frames={}", camera->describe(), frames.load(),
+                       camera->rejected());
+          if (config_.capture_stop_at_end) {
+            asio::post(io, [&] {
+              spdlog::info("stop reason=camera_finished");
+              io.stop();
+            });
           }
-          continue;
+          break;
         }
         ++frames;
-        if (vision) {
-          const Micros t0 = monotonic_now_us();
-          v1::Frame out = vision->process(*f, head_pose());
-          out.set_robot_id(config_.robot_id);
-          const double ms = static_cast<double>(monotonic_now_us() - t0) / 1000.0;
-          const std::lock_guard lock(latest_mutex);
-          std::set<std::string> kinds;
-          for (const auto& o : out.objects()) kinds.emplace(frame_text::kind_name(o.kind()));
-          for (const auto& k : kinds) ++seen[k];
-          latest = std::move(out);
-          detect_ms_sum += ms;
-          ++detect_frames;
-        }
-        if (sim_robot && firmware) {  // the scenario says where to look; the firmware moves the head there
-          const auto [pan, tilt] = sim_robot->camera().scripted_head();
-          firmware->set_head(pan, tilt);
-        }
+        handover.put(std::move(*f));
+        sources.follow_scenario();
+      }
+    });
+    pipeline_thread = std::thread([&] {
+      while (running) {
+        auto f = handover.take(std::chrono::milliseconds(100));
+        if (!f) continue;
+        pipeline::FrameContext ctx;
+        ctx.camera = std::move(*f);
+        sources.fill(ctx);
+        frame_header(ctx, config_.robot_id);
+        stages.run(ctx);
+        seen.add(ctx.out);
+        ++processed;
+        if (server) server->publish(std::move(ctx.out));
       }
     });
   }
-  // The frame rate of each status line is over the time since the one
-  // before (since "ready" for the first).
-  Micros rate_since_us = 0;
-  std::uint64_t rate_since_frames = 0;
+
+  RateMeter fps;
   const auto camera_state = [&]() -> std::string {
-    if (!source) return "camera=none";
-    const Micros now = monotonic_now_us();
-    const std::uint64_t taken = frames.load();
-    const double fps = now > rate_since_us ? static_cast<double>(taken - rate_since_frames) * 1e6 /
-                                                 static_cast<double>(now - rate_since_us)
-                                           : 0.0;
-    rate_since_us = now;
-    rate_since_frames = taken;
-    std::string out = fmt::format("camera={} frames={} bad_frames={} fps={:.1f}", source->describe(), taken,
-                                  source->rejected(), fps);
-    if (const auto h = head_pose()) out += fmt::format(" head_deg={:.1f},{:.1f}", h->first, h->second);
+    if (!camera) return "camera=none";
+    std::string out = fmt::format("camera={} frames={} bad_frames={} dropped={} fps={:.1f}", camera->describe(),
+                                  frames.load(), camera->rejected(), handover.dropped(), fps.rate(frames.load()));
+    if (const auto h = sources.head_now()) out += fmt::format(" head_deg={:.1f},{:.1f}", h->pan_deg, h->tilt_deg);
+    out += stage_figures(stages.figures());
     if (vision) {
-      const std::lock_guard lock(latest_mutex);
-      std::string counts;
-      for (const auto& [k, n] : seen) counts += fmt::format("{}{}:{}", counts.empty() ? "" : ",", k, n);
-      out += fmt::format(" detect_ms={:.1f} detect_errors={} seen={} objects={}",
-                         detect_frames ? detect_ms_sum / static_cast<double>(detect_frames) : 0.0, vision->errors(),
-                         counts.empty() ? "none" : counts, describe_objects(latest));
-      detect_ms_sum = 0;
-      detect_frames = 0;
-      seen.clear();
-    }
-    return out;
-  };
-  const auto link_state = [&]() -> std::string {
-    if (!firmware) return "link=none";
-    const auto s = firmware->stats();
-    std::string out = fmt::format("link={} reports={} rejected={}", s.connected ? "up" : "down", s.sensors,
-                                  s.bad_crc + s.bad_length + s.unknown_type + s.overflow + s.bad_cobs);
-    if (const auto ir = firmware->latest()) {
-      out += " ir_cm=";
-      for (std::size_t i = 0; i < ir->ir.size(); ++i) {
-        out += (i ? "," : "") + (ir->ir[i].valid ? fmt::format("{:.1f}", ir->ir[i].range_cm) : std::string("-"));
-      }
-      out += fmt::format(" head_us={},{}{}", ir->pan_pulse_us, ir->tilt_pulse_us, ir->failsafe ? " failsafe" : "");
+      const auto [counts, objects] = seen.take();
+      out += fmt::format(" detect_errors={} seen={} objects={}", vision->errors(), counts, objects);
     }
     return out;
   };
@@ -178,9 +162,9 @@ RunStats Service::run(double duration_s) {
     status.async_wait([&](const boost::system::error_code& ec) {
       if (ec) return;
       ++stats.status_lines;
-      // Nothing feeds the pipeline yet: say so rather than pretend.
-      spdlog::info("status uptime_s={:.1f} {} {} clients=0", static_cast<double>(monotonic_now_us() - start) / 1e6,
-                   camera_state(), link_state());
+      spdlog::info("status uptime_s={:.1f} {} {} {}", static_cast<double>(monotonic_now_us() - start) / 1e6,
+                   camera_state(), link_figures(sources.firmware()),
+                   server ? net_figures(server->figures()) : std::string("net=off"));
       arm_status();
     });
   };
@@ -199,17 +183,25 @@ RunStats Service::run(double duration_s) {
     });
   }
 
-  rate_since_us = monotonic_now_us();
-  rate_since_frames = frames.load();
-  spdlog::info("ready robot_id={} camera={} link={}", config_.robot_id, source ? source->describe() : "none",
-               firmware ? link_config.port : "none");
+  fps.rate(frames.load());
+  spdlog::info("ready robot_id={} camera={} link={}", config_.robot_id, camera ? camera->describe() : "none",
+               sources.firmware() ? sources.link_port() : "none");
   io.run();
-  capturing = false;
+
+  // Stop in order: capture, pipeline, network; then the sources (the link
+  // before the simulated firmware) as `sources` goes out of scope.
+  running = false;
+  handover.close();
   if (camera_thread.joinable()) camera_thread.join();
-  if (firmware) firmware->stop();
+  if (pipeline_thread.joinable()) pipeline_thread.join();
+  if (server) {
+    stats.frames_sent = server->figures().frames;
+    server->stop();
+  }
   stats.uptime_us = monotonic_now_us() - start;
   stats.frames = frames;
-  if (source) stats.bad_frames = source->rejected();
+  stats.dropped_frames = handover.dropped();
+  if (camera) stats.bad_frames = camera->rejected();
   if (vision) stats.detect_errors = vision->errors();
   return stats;
 }

@@ -56,3 +56,14 @@ add_executable(haar_train_detect_test haar_train_detect_test.cpp)
 target_link_libraries(haar_train_detect_test PRIVATE percept_haar percept_render GTest::gtest_main percept_warnings)
 # Both cores for seconds: alone, so timing tests beside it are not starved.
 gtest_discover_tests(haar_train_detect_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# perceptd's network side against perceptd --sim, clients on loopback.
+if(TARGET percept-avrsim)
+  add_executable(perceptd_net_test perceptd_net_test.cpp)
+  target_link_libraries(perceptd_net_test PRIVATE percept_net_probe percept_frame_text percept_process
+                        GTest::gtest_main percept_warnings)
+  target_compile_definitions(perceptd_net_test PRIVATE PERCEPTD="$<TARGET_FILE:perceptd>"
+                             MODELS="${PROJECT_SOURCE_DIR}/models")
+  add_dependencies(perceptd_net_test perceptd percept-avrsim)
+  gtest_discover_tests(perceptd_net_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+endif()

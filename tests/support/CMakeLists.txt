@@ -16,3 +16,8 @@ target_link_libraries(percept_mock_device PUBLIC percept_link_protocol percept_p
 add_library(percept_small_models STATIC small_models.cpp)
 target_include_directories(percept_small_models PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(percept_small_models PUBLIC percept_colour PRIVATE percept_warnings)
+
+# Raw TCP/UDP clients of perceptd for the network tests and the fan-out bench.
+add_library(percept_net_probe STATIC net_probe.cpp)
+target_include_directories(percept_net_probe PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(percept_net_probe PUBLIC percept_proto percept_delimited PRIVATE percept_warnings)

@@ -2,7 +2,7 @@
 // comes out with its kind (teammates by our marker colour), its box, and a
 // bearing and range near the truth; a frame the detector fails on comes
 // back empty, counted, and the next goes on.
-#include "perceptd/vision_stage.hpp"
+#include "vision/stage/vision_stage.hpp"
 
 #include <cmath>
 
@@ -10,7 +10,7 @@
 
 #include "render/renderer.hpp"
 
-namespace percept::perceptd {
+namespace percept::vision {
 namespace {
 
 // Our robot at the origin, head 20 degrees down: the ball 60 cm ahead, a
@@ -63,7 +63,7 @@ TEST(VisionStage, EachObjectInViewComesOutOfItsKindNearItsTruth) {
   const camera::Intrinsics intrinsics;
   for (const std::string team : {"yellow", "blue"}) {
     const VisionStage stage(config(team), intrinsics, camera::HeadGeometry{});
-    const v1::Frame out = stage.process(camera_frame(s.frame.image, 7), std::pair{s.pan_deg, s.tilt_deg});
+    const v1::Frame out = stage.detect(camera_frame(s.frame.image, 7), std::pair{s.pan_deg, s.tilt_deg});
     EXPECT_EQ(out.frame_number(), 7u);
     EXPECT_EQ(out.image_width_px(), 640u);
     EXPECT_FLOAT_EQ(out.head().tilt_deg(), 20.0f);
@@ -100,14 +100,14 @@ TEST(VisionStage, AFrameTheDetectorFailsOnComesBackEmptyAndCounted) {
   const VisionStage stage(config("yellow"), camera::Intrinsics{}, camera::HeadGeometry{});
   const cv::Mat two_channels(480, 640, CV_8UC2, cv::Scalar(90, 90));  // not BGR: the detector throws
   v1::Frame out;
-  EXPECT_NO_THROW(out = stage.process(camera_frame(two_channels, 1), std::pair{0.0, 20.0}));
+  EXPECT_NO_THROW(out = stage.detect(camera_frame(two_channels, 1), std::pair{0.0, 20.0}));
   EXPECT_EQ(out.frame_number(), 1u);
   EXPECT_EQ(out.objects_size(), 0);
   EXPECT_EQ(stage.errors(), 1u);
-  out = stage.process(camera_frame(s.frame.image, 2), std::pair{s.pan_deg, s.tilt_deg});
+  out = stage.detect(camera_frame(s.frame.image, 2), std::pair{s.pan_deg, s.tilt_deg});
   EXPECT_EQ(stage.errors(), 1u);
   EXPECT_NE(nearest(out, v1::BALL, 0), nullptr) << "the next frame as ever";
 }
 
 }  // namespace
-}  // namespace percept::perceptd
+}  // namespace percept::vision

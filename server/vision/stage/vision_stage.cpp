@@ -1,4 +1,4 @@
-#include "perceptd/vision_stage.hpp"
+#include "vision/stage/vision_stage.hpp"
 
 #include <chrono>
 #include <stdexcept>
@@ -10,7 +10,7 @@
 #include "frame_text/names.hpp"
 #include "settings/list.hpp"
 
-namespace percept::perceptd {
+namespace percept::vision {
 
 void VisionConfig::register_all(settings::Registry& r) {
   r.add("vision.enabled", &enabled, "run the detector on every camera frame");
@@ -26,7 +26,7 @@ VisionStage::VisionStage(const VisionConfig& c, const camera::Intrinsics& k, con
   options_ = c.detect.options();
 }
 
-v1::Frame VisionStage::process(const capture::CameraFrame& f, std::optional<std::pair<double, double>> head) const {
+v1::Frame VisionStage::detect(const capture::CameraFrame& f, std::optional<std::pair<double, double>> head) const {
   v1::Frame out;
   out.set_frame_number(f.number);
   out.set_t_capture_us(f.t_capture_us);
@@ -91,6 +91,14 @@ v1::Frame VisionStage::process(const capture::CameraFrame& f, std::optional<std:
   return out;
 }
 
+void VisionStage::process(pipeline::FrameContext& context) {
+  std::optional<std::pair<double, double>> head;
+  if (context.head) head = std::pair{context.head->pan_deg, context.head->tilt_deg};
+  v1::Frame found = detect(context.camera, head);
+  for (auto& o : *found.mutable_objects()) *context.out.add_objects() = std::move(o);
+  for (auto& t : *found.mutable_timings()) *context.out.add_timings() = std::move(t);
+}
+
 std::string describe_objects(const v1::Frame& frame) {
   std::string out;
   for (const auto& o : frame.objects()) {
@@ -104,4 +112,4 @@ std::string describe_objects(const v1::Frame& frame) {
   return out.empty() ? "none" : out;
 }
 
-}  // namespace percept::perceptd
+}  // namespace percept::vision

@@ -1,5 +1,5 @@
 #pragma once
-// VisionStage: perceptd's detector on each camera frame. It loads the model
+// VisionStage: the pipeline's "detect" stage, the detector on each image. It loads the model
 // folder (vision.models_dir), runs the cascade + SVM detector with the
 // ground prior for the current head pose, and turns each detection into a
 // Frame object: kind (a robot is a teammate when its marker is our team's
@@ -16,12 +16,13 @@
 
 #include "camera/head_geometry.hpp"
 #include "capture/frame_source.hpp"
+#include "pipeline/stage.hpp"
 #include "percept.pb.h"
 #include "settings/registry.hpp"
 #include "vision/detector/detect_settings.hpp"
 #include "vision/detector/detector.hpp"
 
-namespace percept::perceptd {
+namespace percept::vision {
 
 struct VisionConfig {
   bool enabled = true;
@@ -33,7 +34,7 @@ struct VisionConfig {
   void register_all(settings::Registry& registry);
 };
 
-class VisionStage {
+class VisionStage final : public pipeline::Stage {
  public:
   // Throws std::runtime_error naming a missing or wrong model file.
   VisionStage(const VisionConfig& config, const camera::Intrinsics& intrinsics, const camera::HeadGeometry& head);
@@ -42,8 +43,13 @@ class VisionStage {
   // on (it throws) comes back without objects: the failure is counted
   // (errors) and logged when its reason is new, and the next frame goes on
   // as ever.
-  v1::Frame process(const capture::CameraFrame& frame, std::optional<std::pair<double, double>> head) const;
+  v1::Frame detect(const capture::CameraFrame& frame, std::optional<std::pair<double, double>> head) const;
   std::uint64_t errors() const { return errors_; }
+
+  std::string name() const override { return "detect"; }
+  // detect() on the context's image at its head pose; the objects and the
+  // per-model timings go into the context's frame.
+  void process(pipeline::FrameContext& context) override;
 
  private:
   VisionConfig config_;
@@ -59,4 +65,4 @@ class VisionStage {
 // alone for an object without a bearing: no head pose).
 std::string describe_objects(const v1::Frame& frame);
 
-}  // namespace percept::perceptd
+}  // namespace percept::vision

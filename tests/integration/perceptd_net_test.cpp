@@ -1,0 +1,327 @@
+// perceptd's network side, end to end: perceptd --sim as a process (the
+// firmware in simavr, the simulated camera, the detector), clients of both
+// wire formats on loopback. One perceptd serves every test of the suite.
+#include <signal.h>
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <random>
+#include <regex>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "frame_text/frame_text.hpp"
+#include "net_probe.hpp"
+#include "process/child_process.hpp"
+
+namespace percept {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::TcpProbe;
+using testing::UdpProbe;
+
+struct Ports {
+  std::uint16_t proto = 0, text = 0, udp = 0;
+};
+
+// perceptd on free ports; its log (stderr) comes through the child's stdout.
+class Perceptd {
+ public:
+  explicit Perceptd(const std::vector<std::string>& extra = {}) {
+    std::string cmd = std::string("exec '") + PERCEPTD + "' --sim --set vision.models_dir='" + MODELS +
+                      "' --set net.bind_address=127.0.0.1 --set net.proto_port=0 --set net.text_port=0"
+                      " --set net.udp_port=0 --set log.status_interval_s=0.5 --set net.head_lease_s=1.5";
+    for (const auto& e : extra) cmd += " " + e;
+    process_ = std::make_unique<process::ChildProcess>(std::vector<std::string>{"/bin/sh", "-c", cmd + " 2>&1"});
+    const auto listening = process_->wait_for([](const std::string& l) { return l.find(" listening ") != std::string::npos; }, 60s);
+    if (!listening) throw std::runtime_error("perceptd did not start listening");
+    std::smatch m;
+    const std::regex re("proto_port=(\\d+) text_port=(\\d+) udp_port=(\\d+)");
+    if (!std::regex_search(*listening, m, re)) throw std::runtime_error("no ports in: " + *listening);
+    ports_ = {static_cast<std::uint16_t>(std::stoi(m[1])), static_cast<std::uint16_t>(std::stoi(m[2])),
+              static_cast<std::uint16_t>(std::stoi(m[3]))};
+    if (!process_->wait_for([](const std::string& l) { return l.find(" ready ") != std::string::npos; }, 60s)) {
+      throw std::runtime_error("perceptd not ready");
+    }
+  }
+  const Ports& ports() const { return ports_; }
+  process::ChildProcess& process() { return *process_; }
+  // The value of `key=` in the newest status line.
+  std::string status(const std::string& key) {
+    const auto lines = process_->lines();
+    for (auto it = lines.rbegin(); it != lines.rend(); ++it) {
+      if (it->find(" status ") == std::string::npos) continue;
+      const auto at = it->find(" " + key + "=");
+      if (at == std::string::npos) return "";
+      const auto from = at + key.size() + 2;
+      return it->substr(from, it->find(' ', from) - from);
+    }
+    return "";
+  }
+
+ private:
+  std::unique_ptr<process::ChildProcess> process_;
+  Ports ports_;
+};
+
+class PerceptdNet : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { server_ = new Perceptd(); }
+  static void TearDownTestSuite() {
+    delete server_;
+    server_ = nullptr;
+  }
+  static Perceptd* server_;
+};
+Perceptd* PerceptdNet::server_ = nullptr;
+
+std::optional<v1::Frame> next_text_frame(TcpProbe& c, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const auto l = c.line(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));
+    if (!l) return std::nullopt;
+    if (l->rfind("(frame ", 0) != 0) continue;
+    auto f = frame_text::read(*l);
+    if (f.ok()) return f.value();
+  }
+  return std::nullopt;
+}
+
+std::optional<v1::Frame> next_proto_frame(TcpProbe& c, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const auto m = c.message(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));
+    if (!m) return std::nullopt;
+    if (m->has_frame()) return m->frame();
+  }
+  return std::nullopt;
+}
+
+// Text with no command: a hello, then frames.
+TEST_F(PerceptdNet, ATextClientGetsFramesWithNoCommand) {
+  TcpProbe c("127.0.0.1", server_->ports().text);
+  const auto hello = c.line(5s);
+  ASSERT_TRUE(hello);
+  EXPECT_EQ(hello->rfind("(hello (service perceptd)", 0), 0u) << *hello;
+  for (int i = 0; i < 5; ++i) {
+    const auto f = next_text_frame(c, 5s);
+    ASSERT_TRUE(f) << "frame " << i;
+    EXPECT_GT(f->t_capture_us(), 0);
+    EXPECT_GE(f->t_sent_us(), f->t_capture_us());
+    EXPECT_EQ(f->ir_size(), 5);
+  }
+}
+
+// The same frames over Protobuf/TCP, text/TCP and Protobuf/UDP.
+TEST_F(PerceptdNet, BothFormatsAndBothTransportsCarryTheSameFrames) {
+  TcpProbe proto("127.0.0.1", server_->ports().proto);
+  TcpProbe text("127.0.0.1", server_->ports().text);
+  UdpProbe udp;
+  text.send("(subscribe (format proto) (udp 127.0.0.1 " + std::to_string(udp.port()) + "))\n");
+  ASSERT_TRUE(proto.message(5s)->has_hello());
+  std::map<std::uint64_t, v1::Frame> by_proto, by_text, by_udp;
+  const auto until = std::chrono::steady_clock::now() + 3s;
+  while (std::chrono::steady_clock::now() < until) {
+    if (auto f = next_proto_frame(proto, 1s)) by_proto[f->frame_number()] = *f;
+    if (auto f = next_text_frame(text, 1s)) by_text[f->frame_number()] = *f;
+    while (auto d = udp.receive(0ms)) {
+      v1::ServerMessage m;
+      ASSERT_TRUE(m.ParseFromString(*d));
+      if (m.has_frame()) by_udp[m.frame().frame_number()] = m.frame();
+    }
+  }
+  int compared = 0, with_objects = 0;
+  for (const auto& [n, p] : by_proto) {
+    if (!by_text.count(n) || !by_udp.count(n)) continue;
+    ++compared;
+    const v1::Frame& t = by_text[n];
+    const v1::Frame& u = by_udp[n];
+    EXPECT_EQ(p.SerializeAsString(), u.SerializeAsString()) << "frame " << n;
+    EXPECT_EQ(p.t_capture_us(), t.t_capture_us());
+    EXPECT_EQ(p.t_sent_us(), t.t_sent_us());
+    EXPECT_NEAR(p.head().pan_deg(), t.head().pan_deg(), 0.006);
+    ASSERT_EQ(p.objects_size(), t.objects_size()) << "frame " << n;
+    with_objects += p.objects_size() > 0;
+    for (int i = 0; i < p.objects_size(); ++i) {
+      EXPECT_EQ(p.objects(i).kind(), t.objects(i).kind());
+      EXPECT_NEAR(p.objects(i).bearing_deg(), t.objects(i).bearing_deg(), 0.006);
+      EXPECT_NEAR(p.objects(i).range_cm(), t.objects(i).range_cm(), 0.006);
+      EXPECT_EQ(p.objects(i).box().width_px(), t.objects(i).box().width_px());
+    }
+  }
+  EXPECT_GE(compared, 20);
+  EXPECT_GE(with_objects, 5);
+}
+
+TEST_F(PerceptdNet, AKindsFilterAndARateAreObeyed) {
+  TcpProbe c("127.0.0.1", server_->ports().text);
+  c.send("(subscribe (kinds obstacle teammate) (rate 5))\n");
+  std::vector<v1::Frame> frames;
+  const auto until = std::chrono::steady_clock::now() + 3s;
+  bool acked = false;
+  while (std::chrono::steady_clock::now() < until) {
+    const auto l = c.line(1s);
+    if (!l) continue;
+    if (*l == "(ok subscribe)") acked = true;
+    if (acked && l->rfind("(frame ", 0) == 0) frames.push_back(frame_text::read(*l).value());
+  }
+  ASSERT_TRUE(acked);
+  EXPECT_GE(frames.size(), 11u);  // 5 Hz for 3 s, less the first frame's wait
+  EXPECT_LE(frames.size(), 17u);
+  int objects = 0;
+  for (const auto& f : frames) {
+    for (const auto& o : f.objects()) {
+      ++objects;
+      EXPECT_TRUE(o.kind() == v1::OBSTACLE || o.kind() == v1::TEAMMATE) << o.kind();
+    }
+  }
+  EXPECT_GT(objects, 0);
+}
+
+TEST_F(PerceptdNet, PingsAreAnsweredWithTheServerClock) {
+  TcpProbe c("127.0.0.1", server_->ports().proto);
+  v1::ClientCommand ping;
+  ping.mutable_ping()->set_nonce(42);
+  ping.mutable_ping()->set_t_client_us(1234);
+  ASSERT_TRUE(c.send(testing::delimited_command(ping)));
+  const auto before = std::chrono::steady_clock::now().time_since_epoch();
+  for (int i = 0; i < 200; ++i) {
+    const auto m = c.message(5s);
+    ASSERT_TRUE(m);
+    if (!m->has_pong()) continue;
+    EXPECT_EQ(m->pong().nonce(), 42u);
+    EXPECT_EQ(m->pong().t_client_us(), 1234);
+    // Same host, same monotonic clock.
+    EXPECT_NEAR(static_cast<double>(m->pong().t_server_us()),
+                static_cast<double>(std::chrono::duration_cast<std::chrono::microseconds>(before).count()), 2e6);
+    return;
+  }
+  FAIL() << "no pong";
+}
+
+// Bad input on every port gets an error (or, where a stream cannot go on, a
+// logged disconnect), and a well-behaved client beside it loses nothing.
+TEST_F(PerceptdNet, GarbageOnEveryPortHarmsNoOne) {
+  TcpProbe watcher("127.0.0.1", server_->ports().proto);
+  ASSERT_TRUE(next_proto_frame(watcher, 5s));
+
+  TcpProbe text("127.0.0.1", server_->ports().text);
+  std::mt19937 rng(7);
+  std::string noise(4096, '\0');
+  for (auto& ch : noise) ch = static_cast<char>(rng() % 256 == '\n' ? 'x' : rng() % 256);
+  text.send(noise + "\n");
+  text.send(std::string(1 << 20, 'a') + "\n");
+  text.send(std::string(100, '(') + "\n");
+  text.send("(ping 9)\n");
+  std::vector<std::string> replies;
+  while (auto l = text.line(3s)) {
+    if (l->rfind("(frame", 0) == 0 || l->rfind("(hello", 0) == 0) continue;
+    replies.push_back(*l);
+    if (l->rfind("(pong 9 ", 0) == 0) break;
+  }
+  ASSERT_GE(replies.size(), 3u);
+  EXPECT_EQ(replies.back().rfind("(pong 9 ", 0), 0u) << "the connection went on";
+  bool too_long = false, too_deep = false;
+  for (const auto& r : replies) {
+    too_long |= r.rfind("(error too_long", 0) == 0;
+    too_deep |= r.rfind("(error too_deep", 0) == 0;
+  }
+  EXPECT_TRUE(too_long);
+  EXPECT_TRUE(too_deep);
+
+  // A half-sent command held open, then an oversized varint: closed.
+  TcpProbe half("127.0.0.1", server_->ports().text);
+  half.send("(subscribe (kinds ball");
+  TcpProbe proto("127.0.0.1", server_->ports().proto);
+  proto.send(std::string("\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\x01", 11));
+  bool got_error = false;
+  while (auto m = proto.message(3s)) got_error |= m->has_error();
+  EXPECT_TRUE(got_error);
+  EXPECT_TRUE(proto.wait_closed(3s));
+
+  UdpProbe udp;
+  udp.send_to("127.0.0.1", server_->ports().udp, noise.substr(0, 512));
+  const auto reply = udp.receive(3s);
+  ASSERT_TRUE(reply);
+  v1::ServerMessage m;
+  ASSERT_TRUE(m.ParseFromString(*reply));
+  EXPECT_TRUE(m.has_error());
+
+  // The watcher got every frame in the meantime (no gap by number).
+  std::uint64_t last = 0;
+  int gaps = 0, frames = 0;
+  const auto until = std::chrono::steady_clock::now() + 1s;
+  while (std::chrono::steady_clock::now() < until) {
+    const auto f = next_proto_frame(watcher, 1s);
+    ASSERT_TRUE(f);
+    ++frames;
+    if (last && f->frame_number() != last + 1) ++gaps;
+    last = f->frame_number();
+  }
+  EXPECT_GE(frames, 10);
+  EXPECT_LE(gaps, 1) << "frames may be lost at the camera (numbered by slot), but not to the garbage";
+  EXPECT_TRUE(half.send(")\n")) << "the half-sent command's connection is still up";
+}
+
+// One controller at a time; its head command moves the simulated head
+// through the firmware in simavr.
+TEST_F(PerceptdNet, AHeadCommandMovesTheHeadAndASecondControllerIsRefused) {
+  TcpProbe a("127.0.0.1", server_->ports().text);
+  TcpProbe b("127.0.0.1", server_->ports().text);
+  a.send("(head 25 30)\n");
+  b.send("(head -25 30)\n");
+  std::optional<std::string> ok, refused;
+  while (auto l = a.line(3s)) {
+    if (l->rfind("(ok head)", 0) == 0 || l->rfind("(error", 0) == 0) { ok = *l; break; }
+  }
+  while (auto l = b.line(3s)) {
+    if (l->rfind("(ok head)", 0) == 0 || l->rfind("(error", 0) == 0) { refused = *l; break; }
+  }
+  ASSERT_TRUE(ok && refused);
+  EXPECT_EQ(*ok, "(ok head)");
+  EXPECT_EQ(refused->rfind("(error not_controller", 0), 0u) << *refused;
+  // Frames soon show the head at 25 degrees pan.
+  bool reached = false;
+  for (int i = 0; i < 60 && !reached; ++i) {
+    a.send("(head 25 30)\n");  // keep the lease
+    const auto f = next_text_frame(a, 2s);
+    ASSERT_TRUE(f);
+    reached = std::abs(f->head().pan_deg() - 25.0f) < 1.0f && std::abs(f->head().tilt_deg() - 30.0f) < 1.0f;
+  }
+  EXPECT_TRUE(reached);
+}
+
+// A client that never reads does not delay the others; its drops are counted
+// and it is cut off after net.stall_timeout_s.
+TEST(PerceptdNetSlowClient, AClientThatNeverReadsDelaysNoOne) {
+  Perceptd server({"--set net.stall_timeout_s=2", "--set net.queue_frames=4", "--set net.send_buffer_bytes=4096"});
+  std::vector<std::unique_ptr<TcpProbe>> stalled;
+  for (int i = 0; i < 5; ++i) stalled.push_back(std::make_unique<TcpProbe>("127.0.0.1", server.ports().text, 4096));
+  TcpProbe reader("127.0.0.1", server.ports().proto);
+  std::uint64_t last = 0;
+  int frames = 0, gaps = 0;
+  double worst_ms = 0;
+  const auto until = std::chrono::steady_clock::now() + 5s;
+  while (std::chrono::steady_clock::now() < until) {
+    const auto f = next_proto_frame(reader, 2s);
+    ASSERT_TRUE(f);
+    const auto now = std::chrono::duration_cast<std::chrono::microseconds>(
+                         std::chrono::steady_clock::now().time_since_epoch()).count();
+    worst_ms = std::max(worst_ms, static_cast<double>(now - f->t_sent_us()) / 1000.0);
+    ++frames;
+    if (last && f->frame_number() != last + 1) ++gaps;
+    last = f->frame_number();
+  }
+  EXPECT_GE(frames, 100);
+  EXPECT_LE(gaps, 3);
+  EXPECT_LT(worst_ms, 100.0);
+  // The stalled ones were cut off, and said so in the log.
+  EXPECT_TRUE(server.process().wait_for([](const std::string& l) { return l.find("client_stalled") != std::string::npos; }, 5s));
+  EXPECT_NE(server.status("net_drops"), "0");
+}
+
+}  // namespace
+}  // namespace percept
