@@ -23,3 +23,6 @@ target_link_libraries(detector_bench PRIVATE percept_detector percept_render per
 
 add_executable(svm_stage_bench svm_stage_bench.cpp)
 target_link_libraries(svm_stage_bench PRIVATE percept_detector percept_render benchmark::benchmark percept_warnings)
+
+add_executable(fanout_bench fanout_bench.cpp)
+target_link_libraries(fanout_bench PRIVATE percept_net percept_net_probe percept_testsupport percept_warnings)

@@ -1,5 +1,11 @@
 #include "net/net_config.hpp"
 
+#include <stdexcept>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <fmt/format.h>
+
 namespace percept::net {
 
 void NetConfig::register_all(settings::Registry& r) {
@@ -10,7 +16,7 @@ void NetConfig::register_all(settings::Registry& r) {
   r.add("net.text_port", &text_port, "TCP port of the s-expression stream; 0: a free port (logged)");
   r.add("net.udp_port", &udp_port, "UDP port for commands by datagram (unicast subscriptions); 0: a free port");
   r.add("net.metrics_enabled", &metrics_enabled, "serve Prometheus metrics over HTTP at /metrics");
-  r.add("net.metrics_port", &metrics_port, "TCP port of /metrics; 0: a free port (logged)");
+  r.add("net.metrics_port", &metrics_port, "TCP port of /metrics (when net.metrics_enabled); 0: a free port (logged)");
   r.add("net.multicast.enabled", &multicast.enabled, "send every frame to the multicast group (Protobuf)");
   r.add("net.multicast.group", &multicast.group, "multicast group address");
   r.add("net.multicast.port", &multicast.port, "multicast UDP port");
@@ -40,6 +46,23 @@ void NetConfig::register_all(settings::Registry& r) {
 
 sexp::Limits NetConfig::command_limits() const {
   return {command_line_bytes, command_depth, command_token_bytes, command_nodes};
+}
+
+}  // namespace percept::net
+
+namespace percept::net {
+
+boost::asio::ip::address resolve_bind_address(const std::string& configured) {
+  boost::system::error_code ec;
+  const auto a = boost::asio::ip::make_address(configured, ec);
+  if (ec) throw std::runtime_error(fmt::format("net.bind_address '{}' is not an IP address", configured));
+  if (a.is_v6() && a.to_v6().is_unspecified()) {
+    boost::asio::io_context io;
+    boost::asio::ip::tcp::socket probe(io);
+    probe.open(boost::asio::ip::tcp::v6(), ec);
+    if (ec) return boost::asio::ip::address_v4::any();
+  }
+  return a;
 }
 
 }  // namespace percept::net

@@ -4,6 +4,9 @@
 #include <cstdint>
 #include <string>
 
+#include <utility>  // Boost 1.74 Asio uses std::exchange without including it
+#include <boost/asio/ip/address.hpp>
+
 #include "settings/registry.hpp"
 #include "sexp/limits.hpp"
 
@@ -21,7 +24,7 @@ struct NetConfig {
   bool enabled = true;
   std::string bind_address = "::";
   std::uint32_t proto_port = 5510, text_port = 5511, udp_port = 5512;
-  std::uint32_t metrics_port = 0;  // 0: off
+  std::uint32_t metrics_port = 5514;
   bool metrics_enabled = false;
   MulticastConfig multicast;
   std::uint32_t max_clients = 2048;
@@ -41,8 +44,11 @@ struct NetConfig {
   std::uint32_t command_line_bytes = 4096, command_depth = 16, command_token_bytes = 256, command_nodes = 1024;
 
   sexp::Limits command_limits() const;
-
   void register_all(settings::Registry& registry);
 };
+
+// net.bind_address as an address: "::" becomes "0.0.0.0" where the host has
+// no IPv6. Throws std::runtime_error for a value that is not an address.
+boost::asio::ip::address resolve_bind_address(const std::string& configured);
 
 }  // namespace percept::net

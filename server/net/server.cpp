@@ -16,20 +16,6 @@ namespace {
 
 Micros seconds_us(double s) { return static_cast<Micros>(s * 1e6); }
 
-// "::" where the host has IPv6, else "0.0.0.0" (docs/network.md).
-asio::ip::address bind_address(const std::string& configured) {
-  boost::system::error_code ec;
-  const auto a = asio::ip::make_address(configured, ec);
-  if (ec) throw std::runtime_error(fmt::format("net.bind_address '{}' is not an IP address", configured));
-  if (a.is_v6() && a.to_v6().is_unspecified()) {
-    asio::io_context io;
-    tcp::socket s(io);
-    s.open(tcp::v6(), ec);
-    if (ec) return asio::ip::address_v4::any();
-  }
-  return a;
-}
-
 }  // namespace
 
 Server::Server(asio::io_context& io, NetConfig config, std::uint32_t robot_id, HeadHandler head)
@@ -43,7 +29,7 @@ Server::Server(asio::io_context& io, NetConfig config, std::uint32_t robot_id, H
 Server::~Server() { stop(); }
 
 std::uint16_t Server::listen(std::uint32_t port, Wire wire) {
-  const auto address = bind_address(config_.bind_address);
+  const auto address = resolve_bind_address(config_.bind_address);
   auto l = std::make_unique<Listener>();
   l->wire = wire;
   l->acceptor = std::make_unique<tcp::acceptor>(io_);
@@ -72,7 +58,7 @@ void Server::start() {
       io_, config_, [this](Wire wire, const Command& c, const asio::ip::udp::endpoint& from) {
         return handle(0, wire, c, &from);
       });
-  udp_->start(bind_address(config_.bind_address));
+  udp_->start(resolve_bind_address(config_.bind_address));
   sweep();
 }
 

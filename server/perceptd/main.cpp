@@ -1,5 +1,7 @@
 // perceptd: the perception service (see README.md).
 
+#include <sys/resource.h>
+
 #include <csignal>
 #include <exception>
 #include <iostream>
@@ -45,6 +47,12 @@ int main(int argc, char** argv) {
     config.sim.scenario = sim;
   }
   std::signal(SIGPIPE, SIG_IGN);  // a vanished peer is an error value, not a crash
+  // A socket per client: net.max_clients (2048) passes the usual soft limit of 1024 descriptors.
+  rlimit fds{};
+  if (::getrlimit(RLIMIT_NOFILE, &fds) == 0 && fds.rlim_cur < fds.rlim_max) {
+    fds.rlim_cur = fds.rlim_max;
+    ::setrlimit(RLIMIT_NOFILE, &fds);
+  }
   try {
     setup_logging("perceptd", config.log_level);
     spdlog::info("start version={} config={}", kVersion,

@@ -11,7 +11,9 @@
 #include <boost/asio.hpp>
 #include <spdlog/spdlog.h>
 
+#include "net/metrics_http.hpp"
 #include "net/server.hpp"
+#include "perceptd/metrics_text.hpp"
 #include "perceptd/sources.hpp"
 #include "perceptd/status_line.hpp"
 #include "pipeline/latest_frame.hpp"
@@ -62,148 +64,173 @@ class RateMeter {
   std::uint64_t since_ = 0;
 };
 
-}  // namespace
-
-RunStats Service::run(double duration_s) {
-  asio::io_context io;
-  RunStats stats;
-  const Micros start = monotonic_now_us();
-  asio::signal_set signals(io, SIGINT, SIGTERM);
-  signals.async_wait([&](const boost::system::error_code& ec, int signo) {
-    if (!ec) {
-      spdlog::info("stop signal={}", signo);
-      io.stop();
+// One run of the service: its parts, in the order they start (and stop in
+// reverse), and the threads and timers that tie them together.
+class Running {
+ public:
+  explicit Running(const Config& config) : config_(config), sources_(config), signals_(io_, SIGINT, SIGTERM) {
+    if (sources_.camera()) {
+      auto v = std::make_unique<vision::VisionStage>(config_.vision, sources_.intrinsics(), config_.head);
+      vision_ = v.get();
+      stages_.add(std::move(v), config_.vision.enabled);
     }
-  });
-
-  Sources sources(config_);
-  capture::FrameSource* camera = sources.camera();
-  pipeline::Pipeline stages;
-  vision::VisionStage* vision = nullptr;
-  if (camera) {
-    auto v = std::make_unique<vision::VisionStage>(config_.vision, sources.intrinsics(), config_.head);
-    vision = v.get();
-    stages.add(std::move(v), config_.vision.enabled);
+    if (config_.net.enabled) start_network();
   }
 
-  std::unique_ptr<net::Server> server;
-  if (config_.net.enabled) {
-    server = std::make_unique<net::Server>(io, config_.net, config_.robot_id,
-                                           [&](double pan, double tilt) { return sources.move_head(pan, tilt); });
-    server->start();
-    spdlog::info("listening proto_port={} text_port={} udp_port={}{}", server->proto_port(), server->text_port(),
-                 server->udp_port(),
-                 config_.net.multicast.enabled
-                     ? fmt::format(" multicast={}:{}", config_.net.multicast.group, config_.net.multicast.port)
-                     : std::string());
+  RunStats run(double duration_s) {
+    signals_.async_wait([this](const boost::system::error_code& ec, int signo) {
+      if (!ec) stop(fmt::format("signal={}", signo));
+    });
+    start_threads();
+    if (config_.status_interval_s > 0) arm_status();
+    // The run's length counts from here, once everything is set up: reading
+    // the models takes 0.5 s on an idle machine and several on a busy one.
+    if (duration_s > 0) {
+      deadline_.expires_after(std::chrono::microseconds(static_cast<Micros>(duration_s * 1e6)));
+      deadline_.async_wait([this, duration_s](const boost::system::error_code& ec) {
+        if (!ec) stop(fmt::format("reason=duration duration_s={}", duration_s));
+      });
+    }
+    fps_.rate(frames_.load());
+    spdlog::info("ready robot_id={} camera={} link={}", config_.robot_id,
+                 sources_.camera() ? sources_.camera()->describe() : "none",
+                 sources_.firmware() ? sources_.link_port() : "none");
+    io_.run();
+    return shut_down();
+  }
+
+ private:
+  void stop(const std::string& why) {
+    spdlog::info("stop {}", why);
+    io_.stop();
+  }
+
+  void start_network() {
+    server_ = std::make_unique<net::Server>(io_, config_.net, config_.robot_id, [this](double pan, double tilt) {
+      return sources_.move_head(pan, tilt);
+    });
+    server_->start();
+    const auto& m = config_.net.multicast;
+    spdlog::info("listening proto_port={} text_port={} udp_port={}{}", server_->proto_port(), server_->text_port(),
+                 server_->udp_port(), m.enabled ? fmt::format(" multicast={}:{}", m.group, m.port) : std::string());
+    if (!config_.net.metrics_enabled) return;
+    metrics_ = std::make_unique<net::MetricsHttp>(io_, [this] {
+      const CameraCounters c{frames_.load(), sources_.camera() ? sources_.camera()->rejected() : 0,
+                             handover_.dropped()};
+      return metrics_text(config_.robot_id, c, stages_.figures(false), server_->figures(), server_->sessions(),
+                          sources_.firmware());
+    });
+    metrics_->start(net::resolve_bind_address(config_.net.bind_address),
+                    static_cast<std::uint16_t>(config_.net.metrics_port));
+    spdlog::info("listening metrics_port={}", metrics_->port());
   }
 
   // The camera thread only captures; the pipeline thread takes the newest.
-  pipeline::LatestFrame handover;
-  std::atomic<bool> running{true};
-  std::atomic<std::uint64_t> frames{0}, processed{0};
-  std::thread camera_thread, pipeline_thread;
-  SeenObjects seen;
-  if (camera) {
-    camera_thread = std::thread([&] {
-      while (running) {
-        auto f = camera->next(std::chrono::milliseconds(100));
-        if (!f) {
-          if (!camera->finished()) continue;
-          spdlog::info("camera finished source={} frames={} bad_frames={}", camera->describe(), frames.load(),
-                       camera->rejected());
-          if (config_.capture_stop_at_end) {
-            asio::post(io, [&] {
-              spdlog::info("stop reason=camera_finished");
-              io.stop();
-            });
-          }
-          break;
-        }
-        ++frames;
-        handover.put(std::move(*f));
-        sources.follow_scenario();
-      }
-    });
-    pipeline_thread = std::thread([&] {
-      while (running) {
-        auto f = handover.take(std::chrono::milliseconds(100));
-        if (!f) continue;
-        pipeline::FrameContext ctx;
-        ctx.camera = std::move(*f);
-        sources.fill(ctx);
-        frame_header(ctx, config_.robot_id);
-        stages.run(ctx);
-        seen.add(ctx.out);
-        ++processed;
-        if (server) server->publish(std::move(ctx.out));
-      }
-    });
+  void start_threads() {
+    if (!sources_.camera()) return;
+    camera_thread_ = std::thread([this] { capture_loop(); });
+    pipeline_thread_ = std::thread([this] { pipeline_loop(); });
   }
 
-  RateMeter fps;
-  const auto camera_state = [&]() -> std::string {
+  void capture_loop() {
+    capture::FrameSource& camera = *sources_.camera();
+    while (running_) {
+      auto f = camera.next(std::chrono::milliseconds(100));
+      if (f) {
+        ++frames_;
+        handover_.put(std::move(*f));
+        sources_.follow_scenario();
+        continue;
+      }
+      if (!camera.finished()) continue;
+      spdlog::info("camera finished source={} frames={} bad_frames={}", camera.describe(), frames_.load(),
+                   camera.rejected());
+      if (config_.capture_stop_at_end) asio::post(io_, [this] { stop("reason=camera_finished"); });
+      return;
+    }
+  }
+
+  void pipeline_loop() {
+    while (running_) {
+      auto f = handover_.take(std::chrono::milliseconds(100));
+      if (!f) continue;
+      pipeline::FrameContext ctx;
+      ctx.camera = std::move(*f);
+      sources_.fill(ctx);
+      frame_header(ctx, config_.robot_id);
+      stages_.run(ctx);
+      seen_.add(ctx.out);
+      if (server_) server_->publish(std::move(ctx.out));
+    }
+  }
+
+  std::string camera_state() {
+    capture::FrameSource* camera = sources_.camera();
     if (!camera) return "camera=none";
     std::string out = fmt::format("camera={} frames={} bad_frames={} dropped={} fps={:.1f}", camera->describe(),
-                                  frames.load(), camera->rejected(), handover.dropped(), fps.rate(frames.load()));
-    if (const auto h = sources.head_now()) out += fmt::format(" head_deg={:.1f},{:.1f}", h->pan_deg, h->tilt_deg);
-    out += stage_figures(stages.figures());
-    if (vision) {
-      const auto [counts, objects] = seen.take();
-      out += fmt::format(" detect_errors={} seen={} objects={}", vision->errors(), counts, objects);
+                                  frames_.load(), camera->rejected(), handover_.dropped(), fps_.rate(frames_.load()));
+    if (const auto h = sources_.head_now()) out += fmt::format(" head_deg={:.1f},{:.1f}", h->pan_deg, h->tilt_deg);
+    out += stage_figures(stages_.figures());
+    if (vision_) {
+      const auto [counts, objects] = seen_.take();
+      out += fmt::format(" detect_errors={} seen={} objects={}", vision_->errors(), counts, objects);
     }
     return out;
-  };
+  }
 
-  asio::steady_timer status(io);
-  const auto interval = std::chrono::microseconds(static_cast<Micros>(config_.status_interval_s * 1e6));
-  std::function<void()> arm_status = [&] {
-    status.expires_after(interval);
-    status.async_wait([&](const boost::system::error_code& ec) {
+  void arm_status() {
+    status_.expires_after(std::chrono::microseconds(static_cast<Micros>(config_.status_interval_s * 1e6)));
+    status_.async_wait([this](const boost::system::error_code& ec) {
       if (ec) return;
-      ++stats.status_lines;
-      spdlog::info("status uptime_s={:.1f} {} {} {}", static_cast<double>(monotonic_now_us() - start) / 1e6,
-                   camera_state(), link_figures(sources.firmware()),
-                   server ? net_figures(server->figures()) : std::string("net=off"));
+      ++stats_.status_lines;
+      spdlog::info("status uptime_s={:.1f} {} {} {}", static_cast<double>(monotonic_now_us() - start_us_) / 1e6,
+                   camera_state(), link_figures(sources_.firmware()),
+                   server_ ? net_figures(server_->figures()) : std::string("net=off"));
       arm_status();
     });
-  };
-  if (config_.status_interval_s > 0) arm_status();
-
-  // The run's length counts from here, once everything is set up: reading
-  // the models takes 0.5 s on an idle machine and several on a busy one.
-  asio::steady_timer deadline(io);
-  if (duration_s > 0) {
-    deadline.expires_after(std::chrono::microseconds(static_cast<Micros>(duration_s * 1e6)));
-    deadline.async_wait([&](const boost::system::error_code& ec) {
-      if (!ec) {
-        spdlog::info("stop reason=duration duration_s={}", duration_s);
-        io.stop();
-      }
-    });
   }
-
-  fps.rate(frames.load());
-  spdlog::info("ready robot_id={} camera={} link={}", config_.robot_id, camera ? camera->describe() : "none",
-               sources.firmware() ? sources.link_port() : "none");
-  io.run();
 
   // Stop in order: capture, pipeline, network; then the sources (the link
-  // before the simulated firmware) as `sources` goes out of scope.
-  running = false;
-  handover.close();
-  if (camera_thread.joinable()) camera_thread.join();
-  if (pipeline_thread.joinable()) pipeline_thread.join();
-  if (server) {
-    stats.frames_sent = server->figures().frames;
-    server->stop();
+  // before the simulated firmware) when this object goes.
+  RunStats shut_down() {
+    running_ = false;
+    handover_.close();
+    if (camera_thread_.joinable()) camera_thread_.join();
+    if (pipeline_thread_.joinable()) pipeline_thread_.join();
+    if (metrics_) metrics_->stop();
+    if (server_) {
+      stats_.frames_sent = server_->figures().frames;
+      server_->stop();
+    }
+    stats_.uptime_us = monotonic_now_us() - start_us_;
+    stats_.frames = frames_;
+    stats_.dropped_frames = handover_.dropped();
+    if (sources_.camera()) stats_.bad_frames = sources_.camera()->rejected();
+    if (vision_) stats_.detect_errors = vision_->errors();
+    return stats_;
   }
-  stats.uptime_us = monotonic_now_us() - start;
-  stats.frames = frames;
-  stats.dropped_frames = handover.dropped();
-  if (camera) stats.bad_frames = camera->rejected();
-  if (vision) stats.detect_errors = vision->errors();
-  return stats;
-}
+
+  const Config& config_;
+  const Micros start_us_ = monotonic_now_us();
+  asio::io_context io_;
+  Sources sources_;
+  pipeline::Pipeline stages_;
+  vision::VisionStage* vision_ = nullptr;
+  std::unique_ptr<net::Server> server_;
+  std::unique_ptr<net::MetricsHttp> metrics_;
+  asio::signal_set signals_;
+  asio::steady_timer status_{io_}, deadline_{io_};
+  pipeline::LatestFrame handover_;
+  std::atomic<bool> running_{true};
+  std::atomic<std::uint64_t> frames_{0};
+  std::thread camera_thread_, pipeline_thread_;
+  SeenObjects seen_;
+  RateMeter fps_;
+  RunStats stats_;
+};
+
+}  // namespace
+
+RunStats Service::run(double duration_s) { return Running(config_).run(duration_s); }
 
 }  // namespace percept::perceptd

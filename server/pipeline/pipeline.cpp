@@ -48,12 +48,13 @@ void Pipeline::run(FrameContext& context) {
   }
 }
 
-std::vector<StageFigures> Pipeline::figures() {
+std::vector<StageFigures> Pipeline::figures(bool new_window) {
   const std::lock_guard lock(mutex_);
   std::vector<StageFigures> out;
   for (auto& e : entries_) {
     e.figures.mean_ms = e.window_frames ? e.window_ms / static_cast<double>(e.window_frames) : 0.0;
     out.push_back(e.figures);
+    if (!new_window) continue;
     e.window_frames = 0;
     e.window_ms = 0;
     e.figures.max_ms = 0;

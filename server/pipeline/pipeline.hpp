@@ -29,8 +29,9 @@ class Pipeline {
   void add(std::unique_ptr<Stage> stage, bool enabled = true);
   // Runs every enabled stage on `context`, in the order they were added.
   void run(FrameContext& context);
-  // Each stage's figures; resets the windowed mean and max.
-  std::vector<StageFigures> figures();
+  // Each stage's figures; with `new_window`, the mean and the worst time
+  // start again (the status line's per-interval figures).
+  std::vector<StageFigures> figures(bool new_window = true);
   std::size_t size() const { return entries_.size(); }
 
  private:

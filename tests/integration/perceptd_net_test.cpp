@@ -1,6 +1,7 @@
 // perceptd's network side, end to end: perceptd --sim as a process (the
 // firmware in simavr, the simulated camera, the detector), clients of both
 // wire formats on loopback. One perceptd serves every test of the suite.
+#include <sched.h>
 #include <signal.h>
 
 #include <chrono>
@@ -13,7 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "frame_text/frame_text.hpp"
-#include "net_probe.hpp"
+#include "support/net_probe.hpp"
 #include "process/child_process.hpp"
 
 namespace percept {
@@ -321,6 +322,59 @@ TEST(PerceptdNetSlowClient, AClientThatNeverReadsDelaysNoOne) {
   // The stalled ones were cut off, and said so in the log.
   EXPECT_TRUE(server.process().wait_for([](const std::string& l) { return l.find("client_stalled") != std::string::npos; }, 5s));
   EXPECT_NE(server.status("net_drops"), "0");
+}
+
+// UDP unicast: a subscription by datagram delivers, and lapses unless renewed.
+TEST(PerceptdUdp, ASubscriptionByDatagramDeliversAndLapses) {
+  Perceptd server({"--set net.udp_lease_s=1.5"});
+  UdpProbe c;
+  c.send_to("127.0.0.1", server.ports().udp, "(subscribe (kinds ball))");
+  const auto ack = c.receive(3s);
+  ASSERT_TRUE(ack);
+  EXPECT_EQ(*ack, "(ok subscribe)\n");
+  int frames = 0;
+  const auto until = std::chrono::steady_clock::now() + 1s;
+  while (std::chrono::steady_clock::now() < until) {
+    const auto d = c.receive(1s);
+    ASSERT_TRUE(d);
+    ASSERT_EQ(d->rfind("(frame ", 0), 0u) << *d;
+    const auto f = frame_text::read(std::string_view(*d).substr(0, d->size() - 1));
+    ASSERT_TRUE(f.ok());
+    for (const auto& o : f.value().objects()) EXPECT_EQ(o.kind(), v1::BALL);
+    ++frames;
+  }
+  EXPECT_GE(frames, 20);
+  // Not renewed: within the lease and a little, nothing more comes.
+  std::this_thread::sleep_for(1s);
+  while (c.receive(0ms)) {
+  }
+  EXPECT_FALSE(c.receive(500ms));
+  EXPECT_TRUE(server.process().wait_for([](const std::string& l) { return l.find("udp_lapsed") != std::string::npos; }, 1s));
+}
+
+// Multicast inside a network namespace of this test's own (only lo, which
+// is up and multicast-capable there): no datagram can leave the machine.
+TEST(PerceptdMulticast, EveryFrameGoesToTheGroup) {
+  if (::unshare(CLONE_NEWNET) != 0) GTEST_SKIP() << "needs root for a network namespace (unshare -n)";
+  ASSERT_EQ(std::system("ip link set lo up && ip link set lo multicast on"), 0);
+  UdpProbe group("0.0.0.0", 0);
+  group.join("239.255.80.67");
+  Perceptd server({"--set net.multicast.enabled=true", "--set net.multicast.interface=127.0.0.1",
+                   "--set net.multicast.port=" + std::to_string(group.port())});
+  std::uint64_t last = 0;
+  int frames = 0;
+  const auto until = std::chrono::steady_clock::now() + 2s;
+  while (std::chrono::steady_clock::now() < until) {
+    const auto d = group.receive(2s);
+    ASSERT_TRUE(d) << "no multicast datagram";
+    v1::ServerMessage m;
+    ASSERT_TRUE(m.ParseFromString(*d));
+    ASSERT_TRUE(m.has_frame());
+    EXPECT_GT(m.frame().frame_number(), last);
+    last = m.frame().frame_number();
+    ++frames;
+  }
+  EXPECT_GE(frames, 30);
 }
 
 }  // namespace
