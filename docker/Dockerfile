@@ -2,6 +2,7 @@
 # built and installed under /opt/percept.
 #   docker build -f docker/Dockerfile -t percept .
 #   docker run --rm percept --help
+#   docker run --rm percept --sim --duration 5
 FROM debian:12
 
 # scripts/bootstrap runs apt-get as root; sudo is not needed here.
@@ -15,5 +16,8 @@ RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release \
  && cmake --install /build --prefix /opt/percept \
  && rm -rf /build
 
+# The installed perceptd with its installed config; it finds its models,
+# percept-avrsim and the firmware under /opt/percept from any folder.
 ENV PATH=/opt/percept/bin:$PATH
-ENTRYPOINT ["perceptd", "--config", "/opt/percept/share/percept/perceptd.yaml"]
+WORKDIR /
+ENTRYPOINT ["/opt/percept/bin/perceptd", "--config", "/opt/percept/share/percept/perceptd.yaml"]

@@ -5,7 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "capture/conform_frame.hpp"
-#include "capture/frame_source.hpp"
+#include "capture/video_capture_source.hpp"
 
 namespace percept::capture {
 namespace {

@@ -2,9 +2,9 @@
 add_library(percept_service STATIC config.cpp service.cpp vision_stage.cpp)
 target_include_directories(percept_service PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(percept_service
-  PUBLIC percept_settings percept_time percept_link percept_capture percept_live_sim percept_camera percept_detector percept_frame_text percept_proto
+  PUBLIC percept_settings percept_time percept_link percept_frame_source percept_capture percept_live_sim percept_camera percept_detector percept_frame_text percept_proto
          Boost::boost Threads::Threads
-  PRIVATE percept_logging percept_version spdlog::spdlog percept_warnings)
+  PRIVATE percept_locate percept_logging percept_version spdlog::spdlog percept_warnings)
 
 add_executable(perceptd main.cpp)
 target_link_libraries(perceptd PRIVATE percept_service percept_cli percept_logging

@@ -141,7 +141,7 @@ sim:
   scenario: ""
   # simulated camera frames per second [number, default 30]
   fps: 30
-  # percept-avrsim program; empty: the one built or installed with perceptd [string, default ""]
+  # percept-avrsim program; empty: the one installed beside perceptd, else the one built with it [string, default ""]
   avrsim: ""
   render:
     # illumination on the field in lux (the paper tests 570..970) [number, default 780]
@@ -161,7 +161,7 @@ sim:
 vision:
   # run the detector on every camera frame [boolean, default true]
   enabled: true
-  # model folder, one sub-folder per model (percept-train writes them) [string, default models]
+  # model folder, one sub-folder per model (percept-train writes them); a relative one is looked for in the working folder, then in the installed data folder (share/percept/ beside the program's bin/), then, for a program run from its build folder, in the source tree [string, default models]
   models_dir: models
   # comma-separated models to load from it [string, default ball,robot,goal]
   models: ball,robot,goal

@@ -15,7 +15,7 @@
 #include <boost/asio.hpp>
 #include <spdlog/spdlog.h>
 
-#include "capture/frame_source.hpp"
+#include "capture/video_capture_source.hpp"
 #include "link/link.hpp"
 #include "live/sim_robot.hpp"
 #include "frame_text/names.hpp"

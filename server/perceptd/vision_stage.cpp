@@ -8,20 +8,37 @@
 #include <spdlog/spdlog.h>
 
 #include "frame_text/names.hpp"
+#include "locate/locate.hpp"
 #include "settings/list.hpp"
 
 namespace percept::perceptd {
 
 void VisionConfig::register_all(settings::Registry& r) {
   r.add("vision.enabled", &enabled, "run the detector on every camera frame");
-  r.add("vision.models_dir", &models_dir, "model folder, one sub-folder per model (percept-train writes them)");
+  r.add("vision.models_dir", &models_dir,
+        "model folder, one sub-folder per model (percept-train writes them); a relative one is looked for in the "
+        "working folder, then in the installed data folder (share/percept/ beside the program's bin/), then, for a "
+        "program run from its build folder, in the source tree");
   r.add("vision.models", &models, "comma-separated models to load from it");
   r.add_choice("vision.team", &team, {"yellow", "blue"}, "our robots' marker colour: robots of it are teammates");
   detect.register_all(r, "vision.");
 }
 
+std::string find_models_dir(const std::string& configured) {
+  const auto l = locate::find_data(configured, true);
+  if (!l.found) {
+    throw std::runtime_error("vision.models_dir " + configured + ": no such folder (looked in " + l.tried_list() + ")");
+  }
+  return l.found->string();
+}
+
 VisionStage::VisionStage(const VisionConfig& c, const camera::Intrinsics& k, const camera::HeadGeometry& head)
-    : config_(c), camera_(k), head_(head), detector_(vision::Detector::load(c.models_dir, settings::split_list(c.models))) {
+    : config_(c),
+      camera_(k),
+      head_(head),
+      models_dir_(find_models_dir(c.models_dir)),
+      detector_(vision::Detector::load(models_dir_, settings::split_list(c.models))) {
+  spdlog::info("vision models_dir=\"{}\"", models_dir_);
   detector_.set_camera(camera_);
   options_ = c.detect.options();
 }

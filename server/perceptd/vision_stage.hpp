@@ -15,7 +15,7 @@
 #include <utility>
 
 #include "camera/head_geometry.hpp"
-#include "capture/frame_source.hpp"
+#include "frame_source/frame_source.hpp"
 #include "percept.pb.h"
 #include "settings/registry.hpp"
 #include "vision/detector/detect_settings.hpp"
@@ -49,11 +49,16 @@ class VisionStage {
   VisionConfig config_;
   camera::CameraModel camera_;
   camera::HeadGeometry head_;
+  std::string models_dir_;  // vision.models_dir as found
   vision::Detector detector_;
   vision::DetectOptions options_;
   mutable std::atomic<std::uint64_t> errors_{0};
   mutable std::string last_error_;  // of the camera thread, the one caller of process
 };
+
+// Where vision.models_dir is (locate::find_data: the working folder, the
+// installed data folder, the source tree); throws naming every place tried.
+std::string find_models_dir(const std::string& configured);
 
 // One line for the status log: "ball@-12.3deg/45cm teammate@..." (the kind
 // alone for an object without a bearing: no head pose).

@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdarg>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 #include <avr_adc.h>
@@ -22,6 +24,8 @@
 #include <sim_elf.h>
 #include <sim_io.h>
 #include <sim_irq.h>
+
+#include <spdlog/spdlog.h>
 
 namespace percept::sim {
 namespace {
@@ -49,9 +53,31 @@ avr_cycle_count_t service_cb(avr_t*, avr_cycle_count_t when, void* p) {
 }
 // Pacing happens in service(); simavr's own sleep callback would usleep.
 void no_sleep(avr_t*, avr_cycle_count_t) {}
-// simavr's messages go to stderr: stdout carries our events only.
-void log_to_stderr(avr_t*, const int level, const char* format, va_list ap) {
-  if (level <= LOG_WARNING) std::vfprintf(stderr, format, ap);
+// simavr's messages, on our log (stderr: stdout carries our events only):
+// its errors at warn; its warnings at debug, as they are notes on what it
+// does not model, such as timer1_init writing the compare registers before
+// the timer's mode (on purpose: see timer1.c); its trace and debug levels
+// nowhere. A message may come in pieces: lines are logged whole.
+void log_simavr(avr_t*, const int level, const char* format, va_list ap) {
+  static std::string pending;
+  static int pending_level = LOG_DEBUG;
+  if (level > LOG_WARNING || (level == LOG_WARNING && !spdlog::should_log(spdlog::level::debug))) return;
+  char piece[512];
+  std::vsnprintf(piece, sizeof piece, format, ap);
+  pending += piece;
+  pending_level = std::min(pending_level, level);
+  for (std::size_t end; (end = pending.find('\n')) != std::string::npos;) {
+    std::string line = pending.substr(0, end);
+    pending.erase(0, end + 1);
+    std::replace(line.begin(), line.end(), '"', '\'');
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    if (pending_level <= LOG_ERROR) {
+      spdlog::warn("simavr message=\"{}\"", line);
+    } else {
+      spdlog::debug("simavr message=\"{}\"", line);
+    }
+    if (pending.empty()) pending_level = LOG_DEBUG;
+  }
 }
 
 LineFaults* pick(const std::string& dir, LineFaults& up, LineFaults& down) {
@@ -70,7 +96,7 @@ Harness::Harness(HarnessOptions options)
     sensors_.back().set_noise(opt_.noise);
   }
 
-  avr_global_logger_set(log_to_stderr);
+  avr_global_logger_set(log_simavr);
   firmware_ = std::make_unique<elf_firmware_t>();
   elf_firmware_t& fw = *firmware_;
   if (elf_read_firmware(opt_.firmware.c_str(), &fw) != 0) {

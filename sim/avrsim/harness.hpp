@@ -19,6 +19,8 @@
 //   pulse <t> pan|tilt <us>   a servo pulse whose width changed (t: its end)
 //   host_frame <t> <type> <seq> <payload hex|->  a valid frame the firmware received
 //   reset <t> | disconnect <t> | stats ... | error <message>
+// simavr's own messages go to spdlog's default logger (set it up to print
+// on stderr): its errors at warn, its warnings at debug.
 
 #include <array>
 #include <cstdint>

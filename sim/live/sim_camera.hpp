@@ -15,7 +15,7 @@
 #include <optional>
 #include <utility>
 
-#include "capture/frame_source.hpp"
+#include "frame_source/frame_source.hpp"
 #include "render/renderer.hpp"
 #include "world/scenario.hpp"
 

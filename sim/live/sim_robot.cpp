@@ -6,8 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 #include <spdlog/spdlog.h>
+
+#include "locate/locate.hpp"
 
 namespace percept::sim {
 
@@ -16,22 +19,24 @@ namespace fs = std::filesystem;
 void SimRobotConfig::register_all(settings::Registry& r, const std::string& p) {
   r.add(p + "scenario", &scenario, "scenario YAML for --sim; empty or demo: the built-in one");
   r.add(p + "fps", &fps, "simulated camera frames per second");
-  r.add(p + "avrsim", &avrsim, "percept-avrsim program; empty: the one built or installed with perceptd");
+  r.add(p + "avrsim", &avrsim,
+        "percept-avrsim program; empty: the one installed beside perceptd, else the one built with it");
   render.register_all(r, p + "render.");
 }
 
 std::string find_avrsim(const std::string& configured) {
   if (!configured.empty()) return configured;
+  std::vector<fs::path> candidates;
+  if (const auto beside = locate::beside_self("percept-avrsim")) candidates.push_back(*beside);
 #ifdef PERCEPT_AVRSIM_BUILT
-  if (fs::exists(PERCEPT_AVRSIM_BUILT)) return PERCEPT_AVRSIM_BUILT;
+  candidates.emplace_back(PERCEPT_AVRSIM_BUILT);
 #endif
-  std::error_code ec;
-  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path beside = self.parent_path() / "percept-avrsim";
-    if (fs::exists(beside)) return beside.string();
+  const auto l = locate::first_existing(candidates, false);
+  if (!l.found) {
+    throw std::runtime_error("percept-avrsim not found (looked in " + l.tried_list() +
+                             "): build it (scripts/run does) or set sim.avrsim");
   }
-  throw std::runtime_error("percept-avrsim not found: build it (scripts/run does) or set sim.avrsim");
+  return l.found->string();
 }
 
 SimRobot::SimRobot(const SimRobotConfig& config, const camera::Intrinsics& intrinsics,

@@ -16,7 +16,7 @@ namespace percept::sim {
 struct SimRobotConfig {
   std::string scenario;  // YAML file; "" or "demo": the built-in scenario
   double fps = 30;
-  std::string avrsim;    // percept-avrsim to run; "": the one built or installed beside perceptd
+  std::string avrsim;    // percept-avrsim to run; "": the one installed beside perceptd, else the build's
   RenderOptions render;
 
   void register_all(settings::Registry& registry, const std::string& prefix);
@@ -39,8 +39,8 @@ class SimRobot {
   bool harness_gone_ = false;
 };
 
-// Where percept-avrsim is: `configured` if set, else the build's, else next
-// to the running program.
+// Where percept-avrsim is: `configured` if set, else next to the running
+// program (installed, bin/), else the build's; throws naming where it looked.
 std::string find_avrsim(const std::string& configured);
 
 }  // namespace percept::sim
