@@ -49,6 +49,11 @@ if(TARGET percept-avrsim)
     COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/perceptd_sim_test.sh" "$<TARGET_FILE:perceptd>"
             "${PROJECT_SOURCE_DIR}/models" "${PERCEPT_SANITIZE}")
   set_tests_properties(PerceptdRunsTheSimulatedRobot PROPERTIES TIMEOUT 30 RUN_SERIAL TRUE)
+  # Installed to a fresh prefix and started from /: it finds its models,
+  # percept-avrsim and firmware by itself.
+  add_test(NAME InstalledPerceptdRunsFromAnywhere
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/perceptd_installed_test.sh" "${CMAKE_COMMAND}" "${PROJECT_BINARY_DIR}")
+  set_tests_properties(InstalledPerceptdRunsFromAnywhere PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
 endif()
 
 # Train a tiny cascade on simulated balls and find the ball in new images.
