@@ -141,7 +141,7 @@ sim:
   scenario: ""
   # simulated camera frames per second [number, default 30]
   fps: 30
-  # percept-avrsim program; empty: the one built or installed with perceptd [string, default ""]
+  # percept-avrsim program; empty: the one installed beside perceptd, else the one built with it [string, default ""]
   avrsim: ""
   render:
     # illumination on the field in lux (the paper tests 570..970) [number, default 780]
@@ -161,7 +161,7 @@ sim:
 vision:
   # run the detector on every camera frame [boolean, default true]
   enabled: true
-  # model folder, one sub-folder per model (percept-train writes them) [string, default models]
+  # model folder, one sub-folder per model (percept-train writes them); a relative one is looked for in the working folder, then in the installed data folder (share/percept/ beside the program's bin/), then, for a program run from its build folder, in the source tree [string, default models]
   models_dir: models
   # comma-separated models to load from it [string, default ball,robot,goal]
   models: ball,robot,goal
@@ -181,3 +181,60 @@ vision:
   prior_tolerance: 0
   # report only detections at least this sure (0..1; the SVM stage's own threshold is 0.5, so up to 0.5 nothing changes): fewer false alarms, fewer objects found (percept-eval --confidences shows both) [number, default 0]
   min_confidence: 0
+net:
+  # serve frames to clients (TCP, UDP, multicast, metrics) [boolean, default true]
+  enabled: true
+  # address every listener binds; :: takes IPv4 and IPv6 (0.0.0.0 where the host has no IPv6) [string, default "::"]
+  bind_address: "::"
+  # TCP port of the Protobuf stream; 0: a free port (logged) [non-negative integer, default 5510]
+  proto_port: 5510
+  # TCP port of the s-expression stream; 0: a free port (logged) [non-negative integer, default 5511]
+  text_port: 5511
+  # UDP port for commands by datagram (unicast subscriptions); 0: a free port [non-negative integer, default 5512]
+  udp_port: 5512
+  # serve Prometheus metrics over HTTP at /metrics [boolean, default false]
+  metrics_enabled: false
+  # TCP port of /metrics (when net.metrics_enabled); 0: a free port (logged) [non-negative integer, default 5514]
+  metrics_port: 5514
+  multicast:
+    # send every frame to the multicast group (Protobuf) [boolean, default false]
+    enabled: false
+    # multicast group address [string, default 239.255.80.67]
+    group: 239.255.80.67
+    # multicast UDP port [non-negative integer, default 5513]
+    port: 5513
+    # multicast time to live (hops); 1 stays on the local network [non-negative integer, default 1]
+    ttl: 1
+    # IPv4 address of the interface to send from; empty: the system's choice [string, default ""]
+    interface: ""
+  # most TCP connections served at once; one more is refused [non-negative integer, default 2048]
+  max_clients: 2048
+  # frames queued per client; when full the oldest is dropped and counted [non-negative integer, default 16]
+  queue_frames: 16
+  # kernel send buffer per TCP client (SO_SNDBUF); small keeps frames in our counted queue, not the kernel's; 0: the system's [non-negative integer, default 65536]
+  send_buffer_bytes: 65536
+  # a client whose writes make no progress this long is disconnected [number, default 5]
+  stall_timeout_s: 5
+  # largest Protobuf command accepted [non-negative integer, default 4096]
+  max_command_bytes: 4096
+  # largest datagram sent; a bigger frame loses its free space, then its detail, then is not sent (counted) [non-negative integer, default 65000]
+  max_datagram_bytes: 65000
+  # a UDP subscription lapses this long after its last subscribe [number, default 10]
+  udp_lease_s: 10
+  # most UDP unicast subscriptions at once [non-negative integer, default 256]
+  max_udp_subscriptions: 256
+  # a head controller's lease lapses this long after its last head command [number, default 2]
+  head_lease_s: 2
+  # when set, a head command must carry this token [string, default ""]
+  head_token: ""
+  # benchmark baseline only: a copy of each frame per client and unbounded queues [boolean, default false]
+  naive_fanout: false
+commands:
+  # longest text command line [non-negative integer, default 4096]
+  max_line_bytes: 4096
+  # deepest list nesting in a text command [non-negative integer, default 16]
+  max_depth: 16
+  # longest symbol, number or string in a text command [non-negative integer, default 256]
+  max_token_bytes: 256
+  # most atoms and lists in a text command [non-negative integer, default 1024]
+  max_nodes: 1024

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "capture/video_capture_source.hpp"
 #include "net/server.hpp"
 
 namespace percept::perceptd {

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string_view>
 
-#include "capture/frame_source.hpp"
+#include "frame_source/frame_source.hpp"
 #include "link/link.hpp"
 #include "link/sensor_history.hpp"
 #include "live/sim_robot.hpp"

@@ -7,7 +7,7 @@
 #include <array>
 #include <optional>
 
-#include "capture/frame_source.hpp"
+#include "frame_source/frame_source.hpp"
 #include "percept.pb.h"
 
 namespace percept::pipeline {

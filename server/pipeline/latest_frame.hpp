@@ -9,7 +9,7 @@
 #include <mutex>
 #include <optional>
 
-#include "capture/frame_source.hpp"
+#include "frame_source/frame_source.hpp"
 
 namespace percept::pipeline {
 
