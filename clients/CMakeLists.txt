@@ -1,1 +1,4 @@
-# clients: nothing to build yet (see README.md in this folder).
+# clients: the client library, percept-cat and the Python client (README.md).
+add_subdirectory(lib)
+add_subdirectory(cat)
+add_subdirectory(python)
