@@ -4,6 +4,12 @@ add_library(percept_testsupport STATIC random_frame.cpp)
 target_include_directories(percept_testsupport PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(percept_testsupport PUBLIC percept_proto PRIVATE percept_warnings)
 
+# A stand-in for perceptd's network side (client tests).
+add_library(percept_fake_perceptd STATIC fake_perceptd.cpp)
+target_include_directories(percept_fake_perceptd PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(percept_fake_perceptd PUBLIC percept_proto PRIVATE percept_delimited percept_frame_text
+                      percept_time Boost::system Threads::Threads percept_warnings)
+
 # A scripted firmware stand-in on a pty (tests/integration, bench).
 add_library(percept_mock_device STATIC mock_device.cpp)
 target_include_directories(percept_mock_device PUBLIC ${PROJECT_SOURCE_DIR}/tests)

@@ -41,6 +41,13 @@ target_link_libraries(percept_unit_tests PRIVATE
 target_compile_definitions(percept_unit_tests PRIVATE
   PERCEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(percept_unit_tests DISCOVERY_TIMEOUT 30)
+# The client library's tests, in an executable of their own: they need none
+# of the server's libraries.
+add_executable(percept_client_tests client_codec_test.cpp client_tcp_test.cpp client_udp_test.cpp)
+target_link_libraries(percept_client_tests PRIVATE
+  percept_client percept_fake_perceptd percept_testsupport GTest::gtest_main percept_warnings)
+gtest_discover_tests(percept_client_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 30)
+
 # The vision tests again on the plain paths (vision/haar/cpu_features.hpp):
 # they must give the same answers as the AVX2 ones.
 add_test(NAME VisionWithoutAvx2

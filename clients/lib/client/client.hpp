@@ -6,7 +6,8 @@
 // backoff and sends the standing subscription (or unsubscribe) again.
 // One thread at a time may use a Client.
 //
-//   client::Client c({.server = {"localhost", client::kProtoPort}});
+//   client::ClientOptions options;  // localhost:5510, Protobuf
+//   client::Client c(options);
 //   if (auto hello = c.connect(2s); !hello) { ... hello.error().code ... }
 //   c.subscribe(subscription);
 //   while (auto frame = c.next_frame(100ms)) { ... }
