@@ -51,6 +51,17 @@ if(TARGET percept-avrsim)
   set_tests_properties(PerceptdRunsTheSimulatedRobot PROPERTIES TIMEOUT 30 RUN_SERIAL TRUE)
 endif()
 
+# percept-cat and the Python client as processes against a stand-in perceptd.
+find_program(PERCEPT_PYTHON3 NAMES python3 HINTS /usr/bin REQUIRED)  # Debian's, which has python3-protobuf
+add_executable(client_programs_test client_programs_test.cpp)
+target_link_libraries(client_programs_test PRIVATE percept_fake_perceptd percept_testsupport percept_process
+                      GTest::gtest_main percept_warnings)
+target_compile_definitions(client_programs_test PRIVATE
+  PERCEPT_CAT="$<TARGET_FILE:percept-cat>" PERCEPT_PYTHON="${PERCEPT_PYTHON3}"
+  PERCEPT_PYTHON_CLIENT="${PROJECT_BINARY_DIR}/clients/python/percept_client.py")
+add_dependencies(client_programs_test percept-cat percept_client_py)
+gtest_discover_tests(client_programs_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
+
 # Train a tiny cascade on simulated balls and find the ball in new images.
 add_executable(haar_train_detect_test haar_train_detect_test.cpp)
 target_link_libraries(haar_train_detect_test PRIVATE percept_haar percept_render GTest::gtest_main percept_warnings)

@@ -7,6 +7,8 @@
 #include <variant>
 #include <utility>  // Boost 1.74 Asio uses std::exchange without including it
 
+#include <fcntl.h>
+
 #include <boost/asio.hpp>
 
 #include "delimited/delimited.hpp"
@@ -117,6 +119,10 @@ std::string encode_frame(const v1::Frame& frame, const v1::Subscribe& s, Wire wi
   return frame_text::write(frame, o) + (datagram ? "" : "\n");
 }
 
+// Children the tests start must not inherit the fake's sockets: a listening
+// socket held open by a child keeps its port from being listened on again.
+void close_on_exec(int fd) { ::fcntl(fd, F_SETFD, FD_CLOEXEC); }
+
 struct Session : std::enable_shared_from_this<Session> {
   Session(tcp::socket s, Wire w) : socket(std::move(s)), wire(w) {}
   tcp::socket socket;
@@ -178,6 +184,7 @@ void FakePerceptd::Impl::listen() {
   for (auto* a : {&proto_acceptor, &text_acceptor}) {
     auto& port = a == &proto_acceptor ? proto_port : text_port;
     a->open(tcp::v4());
+    close_on_exec(a->native_handle());
     a->set_option(tcp::acceptor::reuse_address(true));
     a->bind(tcp::endpoint(loopback, port));
     a->listen();
@@ -189,6 +196,7 @@ void FakePerceptd::Impl::listen() {
 void FakePerceptd::Impl::accept(tcp::acceptor& acceptor, Wire wire) {
   acceptor.async_accept([this, &acceptor, wire](const error_code& ec, tcp::socket socket) {
     if (ec) return;  // closed
+    close_on_exec(socket.native_handle());
     auto s = std::make_shared<Session>(std::move(socket), wire);
     start(s);
     accept(acceptor, wire);
@@ -342,6 +350,7 @@ FakePerceptd::FakePerceptd(FakePerceptdOptions options) : impl_(std::make_unique
   auto& d = *impl_;
   d.listen();
   d.udp_socket.open(udp::v4());
+  close_on_exec(d.udp_socket.native_handle());
   d.udp_socket.bind(udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
   d.read_udp();
   d.thread = std::thread([&d] { d.io.run(); });

@@ -43,9 +43,9 @@ target_compile_definitions(percept_unit_tests PRIVATE
 gtest_discover_tests(percept_unit_tests DISCOVERY_TIMEOUT 30)
 # The client library's tests, in an executable of their own: they need none
 # of the server's libraries.
-add_executable(percept_client_tests client_codec_test.cpp client_tcp_test.cpp client_udp_test.cpp)
+add_executable(percept_client_tests client_codec_test.cpp client_tcp_test.cpp client_udp_test.cpp cat_test.cpp)
 target_link_libraries(percept_client_tests PRIVATE
-  percept_client percept_fake_perceptd percept_testsupport GTest::gtest_main percept_warnings)
+  percept_client percept_cat_core percept_fake_perceptd percept_testsupport GTest::gtest_main percept_warnings)
 gtest_discover_tests(percept_client_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 30)
 
 # The vision tests again on the plain paths (vision/haar/cpu_features.hpp):

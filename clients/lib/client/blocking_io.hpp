@@ -2,6 +2,8 @@
 // Internal: Asio operations made blocking with a deadline. Not part of the
 // library's interface (it would bring Asio into every user's build).
 
+#include <fcntl.h>
+
 #include <chrono>
 #include <utility>  // Boost 1.74 Asio uses std::exchange without including it
 
@@ -31,7 +33,8 @@ bool run_until(asio::io_context& io, Clock::time_point deadline, Start&& start, 
   return false;
 }
 
-inline Clock::time_point deadline_after(Clock::duration timeout) { return Clock::now() + timeout; }
+// A program the user starts must not inherit our sockets (Asio leaves them inheritable).
+inline void close_on_exec(int fd) { ::fcntl(fd, F_SETFD, FD_CLOEXEC); }
 
 inline Clock::duration seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));

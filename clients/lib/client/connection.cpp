@@ -44,6 +44,7 @@ std::optional<ParseError> Connection::open(const Endpoint& endpoint, Clock::time
     close();
     return ParseError{"connect_failed", "cannot connect to " + to_string(endpoint) + ": " + ec.message(), 0};
   }
+  close_on_exec(socket_.native_handle());
   socket_.set_option(tcp::no_delay(true), ec);
   return std::nullopt;
 }

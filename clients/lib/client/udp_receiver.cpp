@@ -53,6 +53,7 @@ Result<UdpReceiver> UdpReceiver::open_unicast(std::uint16_t port, const std::str
   if (ec) return socket_error("bad bind address " + bind_address, ec);
   const udp::endpoint local(address, port);
   impl->socket.open(local.protocol(), ec);
+  if (!ec) detail::close_on_exec(impl->socket.native_handle());
   if (!ec) impl->socket.bind(local, ec);
   if (ec) return socket_error("cannot bind UDP " + bind_address + ":" + std::to_string(port), ec);
   return UdpReceiver(std::move(impl));
@@ -66,6 +67,7 @@ Result<UdpReceiver> UdpReceiver::open_multicast(const std::string& group, std::u
   if (ec || !group_address.is_multicast()) return ParseError{"bad_group", group + " is not a multicast address", 0};
   auto& s = impl->socket;
   s.open(group_address.is_v4() ? udp::v4() : udp::v6(), ec);
+  if (!ec) detail::close_on_exec(s.native_handle());
   if (!ec) s.set_option(udp::socket::reuse_address(true), ec);  // other receivers of the group on this host
   if (!ec) s.bind(udp::endpoint(group_address.is_v4() ? udp::v4() : udp::v6(), port), ec);
   if (ec) return socket_error("cannot bind UDP port " + std::to_string(port), ec);

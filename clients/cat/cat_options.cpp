@@ -1,0 +1,113 @@
+#include "cat/cat_options.hpp"
+
+#include <iostream>
+
+#include "cli/standard_options.hpp"
+#include "client/commands.hpp"
+#include "logging/logging.hpp"
+
+namespace percept::cat {
+
+namespace po = boost::program_options;
+
+namespace {
+
+constexpr const char* kSummary =
+    "Prints the frames of one or more perceptd (HOST[:PORT] ..., default localhost)\n"
+    "as the text protocol, JSON lines or a table, over TCP (--wire), UDP (--udp)\n"
+    "or multicast (--multicast). On exit (--count, --duration, SIGINT, SIGTERM)\n"
+    "prints to stderr the frames received, those missing by frame number per\n"
+    "robot, and the latency from t_sent_us and t_capture_us to receipt.";
+
+void register_settings(settings::Registry& r, CatOptions& o) {
+  auto& c = o.source.client;
+  r.add("client.reconnect", &c.reconnect, "reconnect when perceptd goes away");
+  r.add("client.backoff_min_s", &c.backoff_min_s, "first wait between reconnection attempts, doubling each time");
+  r.add("client.backoff_max_s", &c.backoff_max_s, "longest wait between reconnection attempts");
+  r.add("client.connect_timeout_s", &c.connect_timeout_s, "one connection attempt: resolve, connect, hello");
+  r.add("client.reply_timeout_s", &c.reply_timeout_s, "wait for a command's reply");
+  r.add("client.udp_lease_s", &c.udp_lease_s, "perceptd's net.udp_lease_s; a UDP subscription is renewed at a third");
+  r.add_choice("log.level", &o.log_level, log_level_names(), "least severe log level shown (stderr)");
+}
+
+struct Raw {
+  std::vector<std::string> hosts;
+  std::string format = "text", wire = "proto", kinds, multicast;
+  double rate_hz = 0;
+  int udp_port = -1;
+  bool free_space = false, paper = false;
+};
+
+void add_options(po::options_description& desc, Raw& raw, CatOptions& o) {
+  desc.add_options()
+      ("host", po::value(&raw.hosts)->value_name("HOST[:PORT]"), "perceptd to read (positional, repeatable)")
+      ("format", po::value(&raw.format)->default_value("text"), "output: text (frame_text), json (a line each), table")
+      ("wire", po::value(&raw.wire)->default_value("proto"), "TCP format: proto (port 5510) or text (port 5511)")
+      ("count", po::value(&o.count)->default_value(0), "stop after this many frames; 0: no limit")
+      ("duration", po::value(&o.duration_s)->default_value(0.0)->value_name("SECONDS"), "stop after this long; 0: no limit")
+      ("kinds", po::value(&raw.kinds)->value_name("LIST"), "only these kinds, e.g. ball,goal (default: all)")
+      ("rate", po::value(&raw.rate_hz)->default_value(0.0)->value_name("HZ"), "at most this many frames a second; 0: every frame")
+      ("free-space", po::bool_switch(&raw.free_space), "ask for the free-space grid")
+      ("paper", po::bool_switch(&raw.paper), "text wire: only the paper's keys")
+      ("udp", po::value(&raw.udp_port)->value_name("PORT"),
+       "receive datagrams on PORT (0: any free; PORT+i for the i-th host), subscribing by a datagram to HOST's UDP port (default 5512)")
+      ("multicast", po::value(&raw.multicast)->value_name("GROUP:PORT"), "receive the multicast group (perceptd's default 239.255.80.67:5513)")
+      ("interface", po::value(&o.interface_address)->value_name("ADDR"), "multicast: the interface's address (default: the system's choice)");
+}
+
+// Checks and converts what add_options read; an error message or "".
+std::string apply(const Raw& raw, CatOptions& o) {
+  const auto format = output_format_from_name(raw.format);
+  if (!format) return "--format must be text, json or table";
+  o.format = *format;
+  const auto wire = client::wire_from_name(raw.wire);
+  if (!wire) return "--wire must be proto or text";
+  o.source.client.wire = *wire;
+  std::string bad;
+  const auto kinds = client::parse_kinds(raw.kinds, &bad);
+  if (!kinds) return "--kinds: unknown kind '" + bad + "' (ball, teammate, opponent, goal, obstacle)";
+  auto& s = o.source.subscription;
+  for (auto k : *kinds) s.add_kinds(k);
+  s.set_max_rate_hz(static_cast<float>(raw.rate_hz));
+  s.set_free_space(raw.free_space);
+  s.set_paper_keys_only(raw.paper);
+  if (raw.udp_port > 65535) return "--udp: a port is 0..65535";
+  if (raw.udp_port >= 0) o.udp_port = static_cast<std::uint16_t>(raw.udp_port);
+  if (!raw.multicast.empty()) {
+    o.multicast = client::parse_endpoint(raw.multicast, client::kMulticastPort);
+    if (!o.multicast) return "--multicast expects GROUP:PORT, e.g. 239.255.80.67:5513";
+  }
+  const auto default_port = o.udp_port ? client::kUdpCommandPort : client::default_port(*wire);
+  for (const auto& h : raw.hosts) {
+    auto e = client::parse_endpoint(h, default_port);
+    if (!e) return "bad HOST[:PORT] '" + h + "'";
+    o.hosts.push_back(*e);
+  }
+  if (o.hosts.empty() && !o.multicast) o.hosts.push_back({"localhost", default_port});
+  return "";
+}
+
+}  // namespace
+
+std::optional<int> parse_cat_options(int argc, const char* const* argv, CatOptions& out) {
+  settings::Registry registry;
+  register_settings(registry, out);
+  cli::StandardOptions standard;
+  po::options_description desc("Options");
+  cli::add_standard_options(desc, standard);
+  Raw raw;
+  add_options(desc, raw, out);
+  po::positional_options_description positional;
+  positional.add("host", -1);
+  po::variables_map vm;
+  if (auto code = cli::parse(argc, argv, "percept-cat", kSummary, desc, standard, registry, vm, &positional)) {
+    return code;
+  }
+  if (const auto error = apply(raw, out); !error.empty()) {
+    std::cerr << "percept-cat: " << error << " (try --help)\n";
+    return 2;
+  }
+  return std::nullopt;
+}
+
+}  // namespace percept::cat
