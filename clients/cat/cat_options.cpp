@@ -71,7 +71,7 @@ std::string apply(const Raw& raw, CatOptions& o) {
   s.set_max_rate_hz(static_cast<float>(raw.rate_hz));
   s.set_free_space(raw.free_space);
   s.set_paper_keys_only(raw.paper);
-  if (raw.udp_port > 65535) return "--udp: a port is 0..65535";
+  if (raw.udp_port < -1 || raw.udp_port > 65535) return "--udp: a port is 0..65535";
   if (raw.udp_port >= 0) o.udp_port = static_cast<std::uint16_t>(raw.udp_port);
   if (!raw.multicast.empty()) {
     o.multicast = client::parse_endpoint(raw.multicast, client::kMulticastPort);

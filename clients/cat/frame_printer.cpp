@@ -25,7 +25,8 @@ namespace {
 
 std::string json_line(const v1::Frame& frame) {
   google::protobuf::util::JsonPrintOptions options;
-  options.preserve_proto_field_names = true;  // t_capture_us, as in the schema
+  options.preserve_proto_field_names = true;     // t_capture_us, as in the schema
+  options.always_print_primitive_fields = true;  // robot_id 0 is there for jq, not left out
   std::string out;
   if (!google::protobuf::util::MessageToJsonString(frame, &out, options).ok()) return "{}";
   return out;

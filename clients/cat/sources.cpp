@@ -18,9 +18,14 @@ bool transient(const ParseError& e) {
 // Connects and subscribes, retrying while perceptd is away; false when stopped or refused.
 bool subscribe_tcp(Source& src, client::Client& c, const v1::Subscribe& sub, const std::atomic<bool>& stop,
                    bool retry) {
+  std::string last_reason;
   while (!stop) {
     auto hello = c.connect(200ms);
     auto ack = hello ? c.subscribe(sub) : Result<v1::Ack>(hello.error());
+    if (!ack && retry && transient(ack.error()) && ack.error().message != last_reason) {
+      last_reason = ack.error().message;  // said once until the reason changes
+      spdlog::warn("waiting source=\"{}\" reason=\"{}\"", src.name, last_reason);
+    }
     if (ack) {
       spdlog::info("connected source=\"{}\" robot_id={} version={}", src.name, c.hello().robot_id(), c.hello().version());
       return true;
@@ -119,7 +124,11 @@ void start_tcp(Sources& out, const client::Endpoint& server, const SourceSetting
 void start_udp(Sources& out, const client::Endpoint& server, std::uint16_t port, const SourceSettings& s,
                FrameQueue& queue, const std::atomic<bool>& stop) {
   Source& src = add(out, "udp " + client::to_string(server));
-  src.thread = std::thread(run_udp, std::ref(src), server, port, s, std::ref(queue), std::cref(stop));
+  SourceSettings udp = s;
+  if (udp.subscription.format() == v1::FORMAT_UNSPECIFIED) {  // datagrams in the command's form
+    udp.subscription.set_format(s.client.wire == client::Wire::kProto ? v1::PROTOBUF : v1::SEXP);
+  }
+  src.thread = std::thread(run_udp, std::ref(src), server, port, udp, std::ref(queue), std::cref(stop));
 }
 
 void start_multicast(Sources& out, const client::Endpoint& group, const std::string& interface_address,

@@ -93,6 +93,10 @@ TEST(CatPrinter, JsonReadsBackAsTheFrame) {
   v1::Frame back;
   ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(line, &back).ok());
   EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equals(back, f));
+  // Zero values are written too (robot 0 is a robot), 64-bit integers as strings.
+  const auto zero = format_frame(numbered(0, 9), OutputFormat::kJson, 0);
+  EXPECT_NE(zero.find("\"robot_id\":0"), std::string::npos) << zero;
+  EXPECT_NE(zero.find("\"frame_number\":\"9\""), std::string::npos) << zero;
 }
 
 TEST(CatPrinter, TableRow) {
