@@ -14,10 +14,17 @@
 
 namespace percept::capture {
 
+// Where the robot stood on the field (docs: Frame.field_pose).
+struct FieldPose {
+  double x_cm = 0, y_cm = 0, heading_deg = 0;
+};
+
 struct CameraFrame {
   std::uint64_t number = 0;
-  Micros t_capture_us = 0;  // host monotonic clock
+  Micros t_capture_us = 0;   // host monotonic clock: when the image was taken
+  Micros t_received_us = 0;  // when the source handed it over (after readout, or rendering)
   cv::Mat image;            // 8-bit BGR, of the capture size
+  std::optional<FieldPose> field_pose;  // when the source knows it (the simulator)
 };
 
 class FrameSource {
@@ -27,6 +34,10 @@ class FrameSource {
   // end of a file (then `finished()` is true).
   virtual std::optional<CameraFrame> next(std::chrono::milliseconds timeout) = 0;
   virtual bool finished() const { return false; }
+  // A live source (a camera, the simulator) gives frames at its own pace and
+  // loses those nobody takes in time; a file is read as fast as it is taken,
+  // and no frame of it is skipped.
+  virtual bool live() const { return true; }
   // Frames the camera gave that could not be used (for a real camera,
   // server/capture/conform_frame.hpp says which): each logged when its
   // reason is new, all counted here. Safe to read from another thread than

@@ -199,6 +199,12 @@ void frame_field(Field& f, v1::Frame& frame, std::optional<ParseError>& error) {
     frame.set_t_capture_us(f.micros(0));
   } else if (key == "sent") {
     frame.set_t_sent_us(f.micros(0));
+  } else if (key == "received") {
+    frame.set_t_received_us(f.micros(0));
+  } else if (key == "pose") {
+    frame.mutable_field_pose()->set_x_cm(f.real32(0));
+    frame.mutable_field_pose()->set_y_cm(f.real32(1));
+    frame.mutable_field_pose()->set_heading_deg(f.real32(2));
   } else if (key == "robot") {
     frame.set_robot_id(f.u32(0));
   } else if (key == "camera") {

@@ -49,6 +49,11 @@ void header(Writer& w, const v1::Frame& f, bool extended) {
   w.open("sent");
   seconds(w, f.t_sent_us());
   w.close();
+  if (f.t_received_us() != 0) {
+    w.open("received");
+    seconds(w, f.t_received_us());
+    w.close();
+  }
   w.open("robot").unsigned_integer(f.robot_id()).close();
   w.open("camera").unsigned_integer(f.camera_id()).close();
   w.open("image").unsigned_integer(f.image_width_px()).unsigned_integer(f.image_height_px()).close();
@@ -56,6 +61,13 @@ void header(Writer& w, const v1::Frame& f, bool extended) {
   real(w, f.head().pan_deg(), kAngleDecimals);
   real(w, f.head().tilt_deg(), kAngleDecimals);
   w.close();
+  if (f.has_field_pose()) {
+    w.open("pose");
+    real(w, f.field_pose().x_cm(), kLengthDecimals);
+    real(w, f.field_pose().y_cm(), kLengthDecimals);
+    real(w, f.field_pose().heading_deg(), kAngleDecimals);
+    w.close();
+  }
 }
 
 void object_fields(Writer& w, const v1::Object& o, bool extended) {

@@ -39,11 +39,13 @@ class VideoCaptureSource final : public FrameSource {
       last_rejection_ = why;  // said once until the reason changes; the count is in the status line
       return std::nullopt;
     }
-    f.t_capture_us = t;
+    f.t_capture_us = t;  // OpenCV's drivers give no earlier time that is on our clock
+    f.t_received_us = t;
     f.number = ++count_;
     return f;
   }
   bool finished() const override { return finished_; }
+  bool live() const override { return live_; }
   std::uint64_t rejected() const override { return rejected_; }
   std::string describe() const override { return "video:" + name_; }
 

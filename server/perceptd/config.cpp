@@ -23,6 +23,11 @@ void Config::register_all(settings::Registry& r) {
         "below; off: objects have none");
   r.add("head.fixed_pan_deg", &head_fixed_pan_deg, "that pose's pan, degrees (positive left)");
   r.add("head.fixed_tilt_deg", &head_fixed_tilt_deg, "that pose's tilt, degrees (positive down)");
+  r.add("robot.pose.fixed", &pose_fixed,
+        "the robot stands at the pose below (sent as field_pose in every frame); off: the simulator's pose, or none");
+  r.add("robot.pose.x_cm", &pose_x_cm, "that pose: x from the centre spot toward the blue goal, cm");
+  r.add("robot.pose.y_cm", &pose_y_cm, "that pose: y, left of x, cm");
+  r.add("robot.pose.heading_deg", &pose_heading_deg, "that pose: heading, 0 along x, positive left, degrees");
   sim.register_all(r, "sim.");
   vision.register_all(r);
   net.register_all(r);

@@ -31,6 +31,10 @@ struct Config {
   // objects have none.
   bool head_fixed = false;
   double head_fixed_pan_deg = 0, head_fixed_tilt_deg = 0;
+  // The robot's place on the field, when set (a robot put at a known spot);
+  // else the simulator's, or none.
+  bool pose_fixed = false;
+  double pose_x_cm = 0, pose_y_cm = 0, pose_heading_deg = 0;
   sim::SimRobotConfig sim;
   vision::VisionConfig vision;
   net::NetConfig net;  // net.*, commands.*

@@ -59,10 +59,10 @@ int main(int argc, char** argv) {
                  standard.config_path.empty() ? "(defaults)" : standard.config_path);
     perceptd::Service service(config);
     const auto stats = service.run(duration_s);
-    spdlog::info("exit uptime_s={:.2f} status_lines={} frames={} bad_frames={} dropped_frames={} detect_errors={} "
+    spdlog::info("exit uptime_s={:.2f} status_lines={} frames={} bad_frames={} detect_errors={} dropped_frames={} "
                  "frames_sent={}",
                  static_cast<double>(stats.uptime_us) / 1e6, stats.status_lines, stats.frames, stats.bad_frames,
-                 stats.dropped_frames, stats.detect_errors, stats.frames_sent);
+                 stats.detect_errors, stats.dropped_frames, stats.frames_sent);
   } catch (const std::exception& e) {
     std::cerr << "perceptd: " << e.what() << "\n";
     return 1;

@@ -31,12 +31,18 @@ void frame_header(pipeline::FrameContext& c, std::uint32_t robot_id) {
   auto& f = c.out;
   f.set_frame_number(c.camera.number);
   f.set_t_capture_us(c.camera.t_capture_us);
+  f.set_t_received_us(c.camera.t_received_us);
   f.set_robot_id(robot_id);
   f.set_image_width_px(static_cast<std::uint32_t>(c.camera.image.cols));
   f.set_image_height_px(static_cast<std::uint32_t>(c.camera.image.rows));
   if (c.head) {
     f.mutable_head()->set_pan_deg(static_cast<float>(c.head->pan_deg));
     f.mutable_head()->set_tilt_deg(static_cast<float>(c.head->tilt_deg));
+  }
+  if (c.field_pose) {
+    f.mutable_field_pose()->set_x_cm(static_cast<float>(c.field_pose->x_cm));
+    f.mutable_field_pose()->set_y_cm(static_cast<float>(c.field_pose->y_cm));
+    f.mutable_field_pose()->set_heading_deg(static_cast<float>(c.field_pose->heading_deg));
   }
   if (c.ir) {
     for (std::size_t i = 0; i < c.ir->size(); ++i) {
@@ -138,22 +144,27 @@ class Running {
       auto f = camera.next(std::chrono::milliseconds(100));
       if (f) {
         ++frames_;
-        handover_.put(std::move(*f));
+        handover_.put(std::move(*f), !camera.live());
         sources_.follow_scenario();
         continue;
       }
       if (!camera.finished()) continue;
       spdlog::info("camera finished source={} frames={} bad_frames={}", camera.describe(), frames_.load(),
                    camera.rejected());
-      if (config_.capture_stop_at_end) asio::post(io_, [this] { stop("reason=camera_finished"); });
+      handover_.close();  // the pipeline takes what is waiting, then ends
       return;
     }
   }
 
   void pipeline_loop() {
-    while (running_) {
+    for (;;) {
       auto f = handover_.take(std::chrono::milliseconds(100));
-      if (!f) continue;
+      if (!running_) return;
+      if (!f) {
+        if (!handover_.closed()) continue;
+        if (config_.capture_stop_at_end) asio::post(io_, [this] { stop("reason=camera_finished"); });
+        return;
+      }
       pipeline::FrameContext ctx;
       ctx.camera = std::move(*f);
       sources_.fill(ctx);

@@ -41,6 +41,8 @@ Sources::~Sources() {
 }
 
 void Sources::fill(pipeline::FrameContext& c) const {
+  c.field_pose = c.camera.field_pose;
+  if (config_.pose_fixed) c.field_pose = capture::FieldPose{config_.pose_x_cm, config_.pose_y_cm, config_.pose_heading_deg};
   if (!firmware_) {
     if (config_.head_fixed) c.head = pipeline::HeadPoseDeg{config_.head_fixed_pan_deg, config_.head_fixed_tilt_deg};
     return;

@@ -26,6 +26,7 @@ struct FrameContext {
   capture::CameraFrame camera;          // image, number, t_capture_us
   std::optional<HeadPoseDeg> head;      // at t_capture_us; none without a link or head.fixed
   std::optional<std::array<IrRangeAt, 5>> ir;  // S1..S5 at t_capture_us; none without samples around it
+  std::optional<capture::FieldPose> field_pose;  // the robot on the field, when known
   v1::Frame out;
 };
 

@@ -2,9 +2,11 @@
 
 namespace percept::pipeline {
 
-void LatestFrame::put(capture::CameraFrame frame) {
+void LatestFrame::put(capture::CameraFrame frame, bool wait) {
   {
-    const std::lock_guard lock(mutex_);
+    std::unique_lock lock(mutex_);
+    if (wait) taken_.wait(lock, [&] { return !slot_.has_value() || closed_; });
+    if (closed_) return;
     if (slot_) ++dropped_;
     slot_ = std::move(frame);
   }
@@ -17,6 +19,8 @@ std::optional<capture::CameraFrame> LatestFrame::take(std::chrono::milliseconds 
   if (!slot_) return std::nullopt;
   std::optional<capture::CameraFrame> out = std::move(slot_);
   slot_.reset();
+  lock.unlock();
+  taken_.notify_all();
   return out;
 }
 
@@ -26,6 +30,12 @@ void LatestFrame::close() {
     closed_ = true;
   }
   cv_.notify_all();
+  taken_.notify_all();
+}
+
+bool LatestFrame::closed() const {
+  const std::lock_guard lock(mutex_);
+  return closed_;
 }
 
 std::uint64_t LatestFrame::dropped() const {

@@ -45,9 +45,12 @@ std::optional<capture::CameraFrame> SimCamera::next(std::chrono::milliseconds ti
     const auto pose = head ? *head : scenario_.head_at(scenario_.world.time_s);
     scenario_.world.self.pan_deg = pose.first;
     scenario_.world.self.tilt_deg = pose.second;
+    const Pose self = scenario_.world.self_pose();
+    f.field_pose = capture::FieldPose{self.x_cm, self.y_cm, self.heading_deg};
   }
   const RenderedFrame r = renderer_.render(scenario_.world, options_, seed_ * 7 + f.number);
   f.image = r.image;
+  f.t_received_us = monotonic_now_us();  // rendering stands in for the camera's exposure and readout
   if (ir_) ir_(r.ir_cm);
   return f;
 }

@@ -83,3 +83,11 @@ if(TARGET percept-avrsim)
   add_dependencies(perceptd_net_test perceptd percept-avrsim)
   gtest_discover_tests(perceptd_net_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 endif()
+
+# percept-cat and the Python client against perceptd --sim.
+if(TARGET percept-avrsim)
+  add_test(NAME ClientsAgainstPerceptd COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/clients_perceptd_test.sh"
+    "$<TARGET_FILE:perceptd>" "$<TARGET_FILE:percept-cat>" "${PROJECT_BINARY_DIR}/clients/python/percept_client.py"
+    "${PROJECT_SOURCE_DIR}/models" 25510 "${PERCEPT_PYTHON3}")
+  set_tests_properties(ClientsAgainstPerceptd PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
+endif()

@@ -3,14 +3,14 @@
 # the Protobuf and text wires and over UDP, with a kinds filter, and the
 # Python client, each get the frames they asked for; percept-cat's summary
 # counts them and its latency from t_sent_us is small on loopback.
-# Not registered yet: it needs perceptd's network side (docs/network.md).
-# Usage: clients_perceptd_test.sh PERCEPTD PERCEPT_CAT PERCEPT_CLIENT_PY MODELS_DIR [PORT_BASE]
+# Usage: clients_perceptd_test.sh PERCEPTD PERCEPT_CAT PERCEPT_CLIENT_PY MODELS_DIR [PORT_BASE [PYTHON3]]
 set -eu
 perceptd="$1"
 cat="$2"
 python_client="$3"
 models="$4"
 base="${5:-25510}"
+python="${6:-python3}"  # one with python3-protobuf
 proto_port=$base
 text_port=$((base + 1))
 udp_port=$((base + 2))
@@ -44,6 +44,6 @@ PY
 "$cat" "127.0.0.1:$udp_port" --udp 0 --format table --count 10 --duration 10 > "$tmp/udp.txt" 2> "$tmp/udp.err"
 grep -q "frames=10 " "$tmp/udp.err" || fail "udp: no frames=10 in the summary"
 
-python3 "$python_client" 127.0.0.1 --port "$proto_port" --count 5 > "$tmp/py.txt" 2> "$tmp/py.err"
+"$python" "$python_client" 127.0.0.1 --port "$proto_port" --count 5 > "$tmp/py.txt" 2> "$tmp/py.err"
 [ "$(grep -c 'frame_number' "$tmp/py.txt")" -eq 5 ] || fail "python: not 5 frames"
 echo "clients against perceptd test passed"

@@ -18,12 +18,16 @@ v1::Frame random_frame(std::uint64_t seed, const RandomFrameOptions& options) {
   f.set_frame_number(static_cast<std::uint64_t>(integer(0, 10'000'000)));
   f.set_t_capture_us(integer(0, 86'400'000'000));
   f.set_t_sent_us(f.t_capture_us() + integer(500, 20'000));
+  f.set_t_received_us(f.t_capture_us() + integer(100, 400));
   f.set_robot_id(static_cast<std::uint32_t>(integer(0, 11)));
   f.set_camera_id(static_cast<std::uint32_t>(integer(0, 1)));
   f.set_image_width_px(640);
   f.set_image_height_px(480);
   f.mutable_head()->set_pan_deg(uni(-90, 90));
   f.mutable_head()->set_tilt_deg(uni(0, 70));
+  f.mutable_field_pose()->set_x_cm(uni(-450, 450));
+  f.mutable_field_pose()->set_y_cm(uni(-300, 300));
+  f.mutable_field_pose()->set_heading_deg(uni(-180, 180));
 
   for (int i = 0; i < options.objects; ++i) {
     auto* o = f.add_objects();

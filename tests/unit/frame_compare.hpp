@@ -42,6 +42,9 @@ inline std::string frame_differences(const v1::Frame& expected, const v1::Frame&
   set(v1::IrRange::descriptor(), "range_cm", kLengthDecimals);
   set(v1::SuggestedMotion::descriptor(), "speed_cm_s", kLengthDecimals);
   set(v1::SuggestedMotion::descriptor(), "heading_deg", kAngleDecimals);
+  set(v1::FieldPose::descriptor(), "x_cm", kLengthDecimals);
+  set(v1::FieldPose::descriptor(), "y_cm", kLengthDecimals);
+  set(v1::FieldPose::descriptor(), "heading_deg", kAngleDecimals);
 
   MessageDifferencer diff;
   diff.set_field_comparator(&cmp);

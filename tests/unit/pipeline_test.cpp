@@ -71,6 +71,20 @@ TEST(LatestFrame, KeepsTheNewestAndCountsTheReplaced) {
   EXPECT_FALSE(slot.take(std::chrono::milliseconds(1)));
 }
 
+TEST(LatestFrame, AWaitingPutLosesNothing) {
+  LatestFrame slot;
+  std::vector<std::uint64_t> got;
+  std::thread taker([&] {
+    while (auto f = slot.take(std::chrono::seconds(5))) got.push_back(f->number);
+  });
+  for (std::uint64_t n = 1; n <= 50; ++n) slot.put(numbered(n), true);
+  slot.close();
+  taker.join();
+  ASSERT_EQ(got.size(), 50u);
+  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], i + 1);
+  EXPECT_EQ(slot.dropped(), 0u);
+}
+
 TEST(LatestFrame, CloseWakesAWaitingTaker) {
   LatestFrame slot;
   std::thread closer([&] {
