@@ -2,6 +2,15 @@
 robot:
   # number of this robot, sent in every frame [non-negative integer, default 0]
   id: 0
+  pose:
+    # the robot stands at the pose below (sent as field_pose in every frame); off: the simulator's pose, or none [boolean, default false]
+    fixed: false
+    # that pose: x from the centre spot toward the blue goal, cm [number, default 0]
+    x_cm: 0
+    # that pose: y, left of x, cm [number, default 0]
+    y_cm: 0
+    # that pose: heading, 0 along x, positive left, degrees [number, default 0]
+    heading_deg: 0
 log:
   # least severe log level shown (trace|debug|info|warn|error|off) [string, default info]
   level: info
@@ -141,6 +150,8 @@ sim:
   scenario: ""
   # simulated camera frames per second [number, default 30]
   fps: 30
+  # seed of the simulated camera's noise (two robots on one machine: give each its own) [non-negative integer, default 1]
+  seed: 1
   # percept-avrsim program; empty: the one installed beside perceptd, else the one built with it [string, default ""]
   avrsim: ""
   render:

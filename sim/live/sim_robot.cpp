@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 void SimRobotConfig::register_all(settings::Registry& r, const std::string& p) {
   r.add(p + "scenario", &scenario, "scenario YAML for --sim; empty or demo: the built-in one");
   r.add(p + "fps", &fps, "simulated camera frames per second");
+  r.add(p + "seed", &seed, "seed of the simulated camera's noise (two robots on one machine: give each its own)");
   r.add(p + "avrsim", &avrsim,
         "percept-avrsim program; empty: the one installed beside perceptd, else the one built with it");
   render.register_all(r, p + "render.");
@@ -53,7 +54,7 @@ SimRobot::SimRobot(const SimRobotConfig& config, const camera::Intrinsics& intri
   }
   spdlog::info("sim firmware=\"{}\" port={}", avrsim, port_);
   Renderer renderer(intrinsics, head, scenario.world.field);
-  camera_ = std::make_unique<SimCamera>(std::move(scenario), std::move(renderer), config.render, config.fps, 1);
+  camera_ = std::make_unique<SimCamera>(std::move(scenario), std::move(renderer), config.render, config.fps, config.seed);
   camera_->on_ir([this](const std::array<double, 5>& cm) {
     char line[96];
     try {

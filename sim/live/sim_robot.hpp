@@ -4,6 +4,7 @@
 // and the simulated camera, whose IR distances go to the harness so the
 // firmware reads the world's sensors.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -16,6 +17,7 @@ namespace percept::sim {
 struct SimRobotConfig {
   std::string scenario;  // YAML file; "" or "demo": the built-in scenario
   double fps = 30;
+  std::uint32_t seed = 1;  // the camera's noise; robots on one machine want their own
   std::string avrsim;    // percept-avrsim to run; "": the one installed beside perceptd, else the build's
   RenderOptions render;
 
