@@ -35,6 +35,7 @@ class ChildProcess {
   // Closes its stdin and waits (up to 2 s, then kills it): its exit status,
   // or -1 if it had to be killed or died of a signal.
   int finish();
+  pid_t pid() const { return pid_; }
 
  private:
   void read_loop();

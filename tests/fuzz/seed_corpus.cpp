@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path root = argv[1];
-  for (const char* sub : {"sexp", "frame_text", "delimited", "link", "settings", "model_files"}) {
+  for (const char* sub : {"sexp", "frame_text", "delimited", "link", "settings", "model_files", "commands"}) {
     fs::create_directories(root / sub);
   }
   model_seeds(root / "model_files");
@@ -88,5 +88,23 @@ int main(int argc, char** argv) {
                             "(error too_deep \"x\")", "(a \"esc\\\"aped\" ; comment\n b)"};
   int i = 100;
   for (const char* c : commands) put(root / "sexp", i++, c);
+  // perceptd's commands: '\0' + a text line, '\1' + length-prefixed ClientCommands.
+  const char* lines[] = {"(subscribe (format literal) (kinds ball goal) (free_space on) (rate 10) (paper on))",
+                         "(subscribe (format proto) (udp 127.0.0.1 6000))", "(unsubscribe)",
+                         "(head 10.5 -20 \"token\")", "(ping 7 123456)"};
+  i = 0;
+  for (const char* l : lines) put(root / "commands", i++, std::string(1, '\0') + l);
+  std::string stream(1, '\1');
+  percept::v1::ClientCommand c;
+  c.mutable_subscribe()->set_format(percept::v1::PROTOBUF);
+  c.mutable_subscribe()->add_kinds(percept::v1::BALL);
+  c.mutable_subscribe()->set_max_rate_hz(15);
+  percept::delimited::append(c, stream);
+  c.mutable_head()->set_pan_deg(12);
+  c.mutable_head()->set_token("t");
+  percept::delimited::append(c, stream);
+  c.mutable_ping()->set_nonce(3);
+  percept::delimited::append(c, stream);
+  put(root / "commands", i++, stream);
   return 0;
 }

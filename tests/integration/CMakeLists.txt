@@ -76,7 +76,7 @@ gtest_discover_tests(haar_train_detect_test DISCOVERY_TIMEOUT 30 PROPERTIES TIME
 # perceptd's network side against perceptd --sim, clients on loopback.
 if(TARGET percept-avrsim)
   add_executable(perceptd_net_test perceptd_net_test.cpp)
-  target_link_libraries(perceptd_net_test PRIVATE percept_net_probe percept_frame_text percept_process
+  target_link_libraries(perceptd_net_test PRIVATE percept_net_probe percept_client percept_frame_text percept_process
                         GTest::gtest_main percept_warnings)
   target_compile_definitions(perceptd_net_test PRIVATE PERCEPTD="$<TARGET_FILE:perceptd>"
                              MODELS="${PROJECT_SOURCE_DIR}/models")

@@ -5,6 +5,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <random>
@@ -13,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "client/client.hpp"
 #include "frame_text/frame_text.hpp"
 #include "support/net_probe.hpp"
 #include "process/child_process.hpp"
@@ -25,7 +27,7 @@ using testing::TcpProbe;
 using testing::UdpProbe;
 
 struct Ports {
-  std::uint16_t proto = 0, text = 0, udp = 0;
+  std::uint16_t proto = 0, text = 0, udp = 0, metrics = 0;
 };
 
 // perceptd on free ports; its log (stderr) comes through the child's stdout.
@@ -34,7 +36,8 @@ class Perceptd {
   explicit Perceptd(const std::vector<std::string>& extra = {}) {
     std::string cmd = std::string("exec '") + PERCEPTD + "' --sim --set vision.models_dir='" + MODELS +
                       "' --set net.bind_address=127.0.0.1 --set net.proto_port=0 --set net.text_port=0"
-                      " --set net.udp_port=0 --set log.status_interval_s=0.5 --set net.head_lease_s=1.5";
+                      " --set net.udp_port=0 --set log.status_interval_s=0.5 --set net.head_lease_s=1.5"
+                      " --set net.metrics_enabled=true --set net.metrics_port=0";
     for (const auto& e : extra) cmd += " " + e;
     process_ = std::make_unique<process::ChildProcess>(std::vector<std::string>{"/bin/sh", "-c", cmd + " 2>&1"});
     const auto listening = process_->wait_for([](const std::string& l) { return l.find(" listening ") != std::string::npos; }, 60s);
@@ -44,9 +47,25 @@ class Perceptd {
     if (!std::regex_search(*listening, m, re)) throw std::runtime_error("no ports in: " + *listening);
     ports_ = {static_cast<std::uint16_t>(std::stoi(m[1])), static_cast<std::uint16_t>(std::stoi(m[2])),
               static_cast<std::uint16_t>(std::stoi(m[3]))};
+    const auto metrics = process_->wait_for([](const std::string& l) { return l.find(" metrics_port=") != std::string::npos; }, 60s);
+    if (!metrics || !std::regex_search(*metrics, m, std::regex("metrics_port=(\\d+)"))) throw std::runtime_error("no metrics port");
+    ports_.metrics = static_cast<std::uint16_t>(std::stoi(m[1]));
     if (!process_->wait_for([](const std::string& l) { return l.find(" ready ") != std::string::npos; }, 60s)) {
       throw std::runtime_error("perceptd not ready");
     }
+  }
+  // Resident memory of perceptd, MB.
+  double rss_mb() const {
+    std::ifstream status("/proc/" + std::to_string(process_->pid()) + "/status");
+    std::string key;
+    double kb = 0;
+    while (status >> key) {
+      if (key == "VmRSS:") {
+        status >> kb;
+        break;
+      }
+    }
+    return kb / 1024.0;
   }
   const Ports& ports() const { return ports_; }
   process::ChildProcess& process() { return *process_; }
@@ -99,6 +118,24 @@ std::optional<v1::Frame> next_proto_frame(TcpProbe& c, std::chrono::milliseconds
     if (m->has_frame()) return m->frame();
   }
   return std::nullopt;
+}
+
+std::string http_get(std::uint16_t port, const std::string& path) {
+  TcpProbe c("127.0.0.1", port);
+  c.send("GET " + path + " HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n");
+  std::string all;
+  while (auto l = c.line(3s)) all += *l + "\n";
+  return all;
+}
+
+// The frames perceptd dropped for the client on local port `port`, from its
+// metrics; nullopt when it has no such client.
+std::optional<long> client_drops(std::uint16_t metrics_port, std::uint16_t port) {
+  const std::string m = http_get(metrics_port, "/metrics");
+  const std::regex re("percept_client_drops_total\\{[^}]*peer=\"127\\.0\\.0\\.1:" + std::to_string(port) + "\"\\} (\\d+)");
+  std::smatch hit;
+  if (!std::regex_search(m, hit, re)) return std::nullopt;
+  return std::stol(hit[1]);
 }
 
 // Text with no command: a hello, then frames.
@@ -251,19 +288,15 @@ TEST_F(PerceptdNet, GarbageOnEveryPortHarmsNoOne) {
   ASSERT_TRUE(m.ParseFromString(*reply));
   EXPECT_TRUE(m.has_error());
 
-  // The watcher got every frame in the meantime (no gap by number).
-  std::uint64_t last = 0;
-  int gaps = 0, frames = 0;
+  // The watcher kept getting frames, and perceptd dropped none of them.
+  int frames = 0;
   const auto until = std::chrono::steady_clock::now() + 1s;
   while (std::chrono::steady_clock::now() < until) {
-    const auto f = next_proto_frame(watcher, 1s);
-    ASSERT_TRUE(f);
+    ASSERT_TRUE(next_proto_frame(watcher, 1s));
     ++frames;
-    if (last && f->frame_number() != last + 1) ++gaps;
-    last = f->frame_number();
   }
   EXPECT_GE(frames, 10);
-  EXPECT_LE(gaps, 1) << "frames may be lost at the camera (numbered by slot), but not to the garbage";
+  EXPECT_EQ(client_drops(server_->ports().metrics, watcher.local_port()), 0L);
   EXPECT_TRUE(half.send(")\n")) << "the half-sent command's connection is still up";
 }
 
@@ -302,8 +335,8 @@ TEST(PerceptdNetSlowClient, AClientThatNeverReadsDelaysNoOne) {
   std::vector<std::unique_ptr<TcpProbe>> stalled;
   for (int i = 0; i < 5; ++i) stalled.push_back(std::make_unique<TcpProbe>("127.0.0.1", server.ports().text, 4096));
   TcpProbe reader("127.0.0.1", server.ports().proto);
-  std::uint64_t last = 0;
-  int frames = 0, gaps = 0;
+  const double rss_before = server.rss_mb();
+  int frames = 0;
   double worst_ms = 0;
   const auto until = std::chrono::steady_clock::now() + 5s;
   while (std::chrono::steady_clock::now() < until) {
@@ -313,15 +346,65 @@ TEST(PerceptdNetSlowClient, AClientThatNeverReadsDelaysNoOne) {
                          std::chrono::steady_clock::now().time_since_epoch()).count();
     worst_ms = std::max(worst_ms, static_cast<double>(now - f->t_sent_us()) / 1000.0);
     ++frames;
-    if (last && f->frame_number() != last + 1) ++gaps;
-    last = f->frame_number();
   }
-  EXPECT_GE(frames, 100);
-  EXPECT_LE(gaps, 3);
+  EXPECT_GE(frames, 60);  // the camera's own rate is not what this is about (a busy machine loses slots)
   EXPECT_LT(worst_ms, 100.0);
+  EXPECT_EQ(client_drops(server.ports().metrics, reader.local_port()), 0L) << "the reader lost frames to the stalled";
   // The stalled ones were cut off, and said so in the log.
   EXPECT_TRUE(server.process().wait_for([](const std::string& l) { return l.find("client_stalled") != std::string::npos; }, 5s));
   EXPECT_NE(server.status("net_drops"), "0");
+  EXPECT_LT(server.rss_mb() - rss_before, 16.0) << "perceptd grew while its clients stalled";
+}
+
+TEST_F(PerceptdNet, MetricsAreServedOverHttp) {
+  TcpProbe client("127.0.0.1", server_->ports().text);
+  ASSERT_TRUE(next_text_frame(client, 5s));
+  const std::string m = http_get(server_->ports().metrics, "/metrics");
+  EXPECT_EQ(m.rfind("HTTP/1.1 200 OK", 0), 0u) << m.substr(0, 200);
+  EXPECT_NE(m.find("# TYPE percept_camera_frames_total counter"), std::string::npos);
+  EXPECT_NE(m.find("percept_net_clients{robot=\"0\"} 1"), std::string::npos) << m;
+  EXPECT_NE(m.find("percept_stage_seconds_total{robot=\"0\",stage=\"detect\"}"), std::string::npos);
+  EXPECT_NE(m.find("percept_client_drops_total{robot=\"0\",client="), std::string::npos);
+  EXPECT_NE(m.find("percept_link_up{robot=\"0\"} 1"), std::string::npos);
+  EXPECT_EQ(http_get(server_->ports().metrics, "/other").rfind("HTTP/1.1 404", 0), 0u);
+}
+
+// A port free now (for a perceptd that must come back on the same one).
+std::uint16_t free_port() {
+  UdpProbe u;  // UDP and TCP ports are separate, but a free UDP one is almost always free for TCP too
+  return u.port();
+}
+
+// perceptd goes away and comes back on the same port: the client library
+// reconnects by itself, sends its subscription again, and frames flow.
+TEST(PerceptdRestart, TheClientLibraryReconnects) {
+  const std::uint16_t port = free_port();
+  const std::string at = "--set net.proto_port=" + std::to_string(port);
+  auto server = std::make_unique<Perceptd>(std::vector<std::string>{at});
+  client::ClientOptions o;
+  o.server = {"127.0.0.1", port};
+  o.backoff_max_s = 0.5;
+  client::Client c(o);
+  ASSERT_TRUE(c.connect(5s).ok());
+  v1::Subscribe ball_only;
+  ball_only.set_format(v1::PROTOBUF);
+  ball_only.add_kinds(v1::BALL);
+  ASSERT_TRUE(c.subscribe(ball_only).ok());
+  ASSERT_TRUE(c.next_frame(5s));
+  server.reset();  // perceptd stops (killed when it does not go in 2 s)
+  while (c.next_frame(300ms)) {  // what it sent before it went
+  }
+  EXPECT_FALSE(c.connected());
+  server = std::make_unique<Perceptd>(std::vector<std::string>{at});
+  std::optional<v1::Frame> f;
+  for (int i = 0; i < 20 && !f; ++i) f = c.next_frame(1s);
+  ASSERT_TRUE(f) << "no frame after perceptd came back";
+  EXPECT_GE(c.stats().reconnects, 1u);
+  for (int i = 0; i < 30; ++i) {  // the subscription came back with it
+    const auto g = c.next_frame(2s);
+    ASSERT_TRUE(g);
+    for (const auto& obj : g->objects()) EXPECT_EQ(obj.kind(), v1::BALL);
+  }
 }
 
 // UDP unicast: a subscription by datagram delivers, and lapses unless renewed.

@@ -49,6 +49,13 @@ TcpProbe::TcpProbe(const std::string& host, std::uint16_t port, int receive_buff
 
 TcpProbe::~TcpProbe() { ::close(fd_); }
 
+std::uint16_t TcpProbe::local_port() const {
+  sockaddr_in a{};
+  socklen_t len = sizeof a;
+  ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len);
+  return ntohs(a.sin_port);
+}
+
 bool TcpProbe::send(std::string_view bytes) {
   while (!bytes.empty()) {
     const ssize_t n = ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL);

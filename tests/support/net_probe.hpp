@@ -33,6 +33,7 @@ class TcpProbe {
   // True when the server closes the connection within `timeout`.
   bool wait_closed(std::chrono::milliseconds timeout);
   int fd() const { return fd_; }
+  std::uint16_t local_port() const;
 
  private:
   bool fill(std::chrono::steady_clock::time_point deadline);
