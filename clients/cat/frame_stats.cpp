@@ -48,6 +48,8 @@ void FrameStats::add(const v1::Frame& frame, Micros t_receipt_us) {
   }
   if (frame.t_sent_us() != 0) from_sent_.add(t_receipt_us - frame.t_sent_us());
   if (frame.t_capture_us() != 0) from_capture_.add(t_receipt_us - frame.t_capture_us());
+  if (frame.t_received_us() != 0) from_received_.add(t_receipt_us - frame.t_received_us());
+  for (const auto& t : frame.timings()) stages_[t.stage()].add(t.duration_us());
 }
 
 std::uint64_t FrameStats::missing() const {
@@ -58,14 +60,17 @@ std::uint64_t FrameStats::missing() const {
 
 namespace {
 
-std::string latency_line(const char* name, const LatencySamples& s) {
+std::string percentiles_line(const std::string& name, const LatencySamples& s) {
   const auto p50 = s.percentile(50), p99 = s.percentile(99);
-  if (!p50) return std::string("latency_") + name + " none";
+  if (!p50) return name + " none";
   char line[160];
-  std::snprintf(line, sizeof line, "latency_%s_ms p50=%.3f p99=%.3f samples=%llu", name,
-                static_cast<double>(*p50) / 1e3, static_cast<double>(*p99) / 1e3,
-                static_cast<unsigned long long>(s.count()));
-  return line;
+  std::snprintf(line, sizeof line, " p50=%.3f p99=%.3f samples=%llu", static_cast<double>(*p50) / 1e3,
+                static_cast<double>(*p99) / 1e3, static_cast<unsigned long long>(s.count()));
+  return name + line;
+}
+
+std::string latency_line(const char* name, const LatencySamples& s) {
+  return percentiles_line(std::string("latency_") + name + "_ms", s);
 }
 
 }  // namespace
@@ -81,7 +86,9 @@ std::vector<std::string> FrameStats::summary() const {
                     " last_frame=" + std::to_string(r.last));
   }
   lines.push_back(latency_line("from_sent", from_sent_));
+  lines.push_back(latency_line("from_received", from_received_));
   lines.push_back(latency_line("from_capture", from_capture_));
+  for (const auto& [stage, samples] : stages_) lines.push_back(percentiles_line("stage_ms stage=" + stage, samples));
   return lines;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // What percept-cat reports on exit: frames received, frames missing by
-// frame number per robot, and latency from t_sent_us and t_capture_us to
-// receipt (the host monotonic clock; meaningful when perceptd runs on the
-// same host).
+// frame number per robot, latency from t_sent_us, t_received_us and
+// t_capture_us to receipt (the host monotonic clock; meaningful when
+// perceptd runs on the same host), and each pipeline stage's time.
 
 #include <cstdint>
 #include <map>
@@ -52,6 +52,9 @@ class FrameStats {
   const std::map<std::uint32_t, RobotFrames>& robots() const { return robots_; }
   const LatencySamples& from_sent() const { return from_sent_; }
   const LatencySamples& from_capture() const { return from_capture_; }
+  const LatencySamples& from_received() const { return from_received_; }
+  // Each pipeline stage's time per frame (Frame.timings), by stage name.
+  const std::map<std::string, LatencySamples>& stages() const { return stages_; }
 
   // Lines for stderr: "frames=... missing=...", one per robot, the latencies.
   std::vector<std::string> summary() const;
@@ -59,7 +62,8 @@ class FrameStats {
  private:
   std::uint64_t frames_ = 0;
   std::map<std::uint32_t, RobotFrames> robots_;
-  LatencySamples from_sent_, from_capture_;
+  LatencySamples from_sent_, from_capture_, from_received_;
+  std::map<std::string, LatencySamples> stages_;
 };
 
 }  // namespace percept::cat

@@ -61,6 +61,22 @@ TEST(CatStats, LatencyFromSentAndCapture) {
   EXPECT_EQ(s.summary().at(2), "latency_from_sent_ms p50=2.000 p99=2.000 samples=1");
 }
 
+TEST(CatStats, LatencyFromReceivedAndEachStagesTime) {
+  FrameStats s;
+  v1::Frame f = numbered(1, 1, 500, 1000);
+  f.set_t_received_us(1400);
+  auto* t = f.add_timings();
+  t->set_stage("detect");
+  t->set_duration_us(2500);
+  s.add(f, 3000);
+  EXPECT_EQ(s.from_received().percentile(50), 1600);
+  ASSERT_EQ(s.stages().count("detect"), 1u);
+  EXPECT_EQ(s.stages().at("detect").percentile(99), 2500);
+  const auto lines = s.summary();
+  EXPECT_EQ(lines.at(3), "latency_from_received_ms p50=1.600 p99=1.600 samples=1");
+  EXPECT_EQ(lines.back(), "stage_ms stage=detect p50=2.500 p99=2.500 samples=1");
+}
+
 TEST(CatStats, NearestRankPercentiles) {
   LatencySamples s;
   EXPECT_FALSE(s.percentile(50));
