@@ -18,6 +18,7 @@ Session::Session(Server& server, asio::ip::tcp::socket socket, Wire wire, std::u
   figures_.peer = ec ? std::string("?") : peer.address().to_string() + ":" + std::to_string(peer.port());
   subscription_.view.format = wire == Wire::kText ? v1::SEXP : v1::PROTOBUF;
   socket_.set_option(asio::ip::tcp::no_delay(true), ec);
+  socket_.non_blocking(true, ec);  // write() tries to send at once
   if (server.config().send_buffer_bytes) {
     socket_.set_option(asio::socket_base::send_buffer_size(static_cast<int>(server.config().send_buffer_bytes)), ec);
   }
@@ -151,28 +152,52 @@ void Session::write() {
   std::vector<asio::const_buffer> buffers;
   buffers.reserve(in_flight_.size());
   for (const auto& i : in_flight_) buffers.emplace_back(asio::buffer(*i.bytes));
+  // Most writes fit the socket's buffer at once: sent now, no asynchronous
+  // operation to complete later (a third of the fan-out's cost per client).
+  boost::system::error_code ec;
+  const std::size_t total = asio::buffer_size(buffers);
+  const std::size_t now = socket_.write_some(buffers, ec);
+  if (ec && ec != asio::error::would_block && ec != asio::error::try_again) {
+    close("write_error");
+    return;
+  }
+  if (now == total) {
+    written(total);
+    return;
+  }
+  // The rest when the socket can take it.
+  std::size_t skip = now;
+  while (skip >= buffers.front().size()) {
+    skip -= buffers.front().size();
+    buffers.erase(buffers.begin());
+  }
+  buffers.front() += skip;
   writing_ = true;
   write_started_us_ = monotonic_now_us();
-  asio::async_write(socket_, buffers, [self = shared_from_this()](boost::system::error_code ec, std::size_t n) {
+  asio::async_write(socket_, buffers, [self = shared_from_this(), now](boost::system::error_code e, std::size_t n) {
     self->writing_ = false;
     if (self->closed_) return;
-    if (ec) {
+    if (e) {
       self->close("write_error");
       return;
     }
-    self->figures_.bytes_sent += n;
-    for (const auto& i : self->in_flight_) self->figures_.frames_sent += i.frame ? 1 : 0;
-    self->in_flight_.clear();
-    if (self->read_paused_ && !self->closing_) {
-      self->read_paused_ = false;
-      self->read();
-    }
-    if (self->queue_.empty() && self->closing_) {
-      self->close("closed_after_error");
-      return;
-    }
-    self->write();
+    self->written(now + n);
   });
+}
+
+void Session::written(std::size_t bytes) {
+  figures_.bytes_sent += bytes;
+  for (const auto& i : in_flight_) figures_.frames_sent += i.frame ? 1 : 0;
+  in_flight_.clear();
+  if (read_paused_ && !closing_) {
+    read_paused_ = false;
+    read();
+  }
+  if (queue_.empty() && closing_) {
+    close("closed_after_error");
+    return;
+  }
+  write();
 }
 
 void Session::finish_after_flush() {

@@ -55,6 +55,7 @@ class Session : public std::enable_shared_from_this<Session> {
   void command(const Result<Command>& parsed);
   void queue(Buffer bytes, bool frame);
   void write();
+  void written(std::size_t bytes);  // the in-flight batch is out
   void finish_after_flush();
 
   Server& server_;
