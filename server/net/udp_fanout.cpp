@@ -126,6 +126,12 @@ std::string_view UdpFanout::subscribe(const SubscribeCommand& s, const udp::endp
   return {};
 }
 
+UdpFigures UdpFanout::figures() const {
+  const auto& c = figures_;
+  return {c.subscriptions, c.lapsed, c.commands, c.bad_commands, c.sent, c.trimmed, c.too_large, c.send_errors,
+          c.multicast_sent};
+}
+
 void UdpFanout::unsubscribe(const udp::endpoint& target) {
   subs_.erase(target);
   figures_.subscriptions = subs_.size();

@@ -5,6 +5,7 @@
 // group, when on, gets every frame as a Protobuf ServerMessage. A frame too
 // large for a datagram is trimmed or not sent, and counted (frame_encoding).
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -48,7 +49,8 @@ class UdpFanout {
                              std::string& message);
   void unsubscribe(const boost::asio::ip::udp::endpoint& target);
   void send(FrameEncodings& frame);
-  const UdpFigures& figures() const { return figures_; }
+  // Any thread.
+  UdpFigures figures() const;
 
  private:
   struct Subscription {
@@ -69,7 +71,11 @@ class UdpFanout {
   boost::asio::ip::udp::endpoint sender_;
   std::map<boost::asio::ip::udp::endpoint, Subscription> subs_;
   std::uint16_t port_ = 0;
-  UdpFigures figures_;
+  // Counted on the io thread, read from any.
+  struct Counters {
+    std::atomic<std::uint64_t> subscriptions{0}, lapsed{0}, commands{0}, bad_commands{0};
+    std::atomic<std::uint64_t> sent{0}, trimmed{0}, too_large{0}, send_errors{0}, multicast_sent{0};
+  } figures_;
 };
 
 }  // namespace percept::net
