@@ -1,4 +1,5 @@
-# clients: the client library, percept-cat and the Python client (README.md).
+# clients: the client library, percept-cat, percept-team and the Python client (README.md).
 add_subdirectory(lib)
 add_subdirectory(cat)
+add_subdirectory(team)
 add_subdirectory(python)

@@ -1,17 +1,26 @@
-# Two robots' perception services and a client, on one host.
+# Two robots' perception services and the team view, on one host.
 #   docker compose -f docker/compose.yaml up
-# The client service is in the "client" profile: its program, percept-cat,
-# arrives with the clients issue; start it then with --profile client.
+# robot1 and robot2 are each perceptd --sim on the same field seen from its
+# own place (share/percept/scenarios/team_robot1.yaml, team_robot2.yaml: both
+# look at the ball at (-50, 0)); team is percept-team on both, printing the
+# merged view every half second. percept-cat on both: --profile client.
+# perceptd has no simulator seed setting (the renderer's noise is seeded
+# alike in both); the two differ by robot.id and scenario.
 services:
   robot1:
     build: {context: .., dockerfile: docker/Dockerfile}
     image: percept
-    command: ["--set", "robot.id=1"]
+    command: ["--sim=/opt/percept/share/percept/scenarios/team_robot1.yaml", "--set", "robot.id=1"]
     restart: unless-stopped
   robot2:
     image: percept
     depends_on: [robot1]   # robot1 builds the shared image
-    command: ["--set", "robot.id=2"]
+    command: ["--sim=/opt/percept/share/percept/scenarios/team_robot2.yaml", "--set", "robot.id=2"]
+    restart: unless-stopped
+  team:
+    image: percept
+    depends_on: [robot1, robot2]
+    entrypoint: ["percept-team", "robot1", "robot2"]   # reconnects until both are up
     restart: unless-stopped
   client:
     image: percept

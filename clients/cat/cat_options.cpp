@@ -20,13 +20,7 @@ constexpr const char* kSummary =
     "robot, and the latency from t_sent_us and t_capture_us to receipt.";
 
 void register_settings(settings::Registry& r, CatOptions& o) {
-  auto& c = o.source.client;
-  r.add("client.reconnect", &c.reconnect, "reconnect when perceptd goes away");
-  r.add("client.backoff_min_s", &c.backoff_min_s, "first wait between reconnection attempts, doubling each time");
-  r.add("client.backoff_max_s", &c.backoff_max_s, "longest wait between reconnection attempts");
-  r.add("client.connect_timeout_s", &c.connect_timeout_s, "one connection attempt: resolve, connect, hello");
-  r.add("client.reply_timeout_s", &c.reply_timeout_s, "wait for a command's reply");
-  r.add("client.udp_lease_s", &c.udp_lease_s, "perceptd's net.udp_lease_s; a UDP subscription is renewed at a third");
+  register_client_settings(r, o.source.client);
   r.add_choice("log.level", &o.log_level, log_level_names(), "least severe log level shown (stderr)");
 }
 

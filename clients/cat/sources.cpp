@@ -137,6 +137,15 @@ void start_multicast(Sources& out, const client::Endpoint& group, const std::str
   src.thread = std::thread(run_multicast, std::ref(src), group, interface_address, std::ref(queue), std::cref(stop));
 }
 
+void register_client_settings(settings::Registry& r, client::ClientOptions& c) {
+  r.add("client.reconnect", &c.reconnect, "reconnect when perceptd goes away");
+  r.add("client.backoff_min_s", &c.backoff_min_s, "first wait between reconnection attempts, doubling each time");
+  r.add("client.backoff_max_s", &c.backoff_max_s, "longest wait between reconnection attempts");
+  r.add("client.connect_timeout_s", &c.connect_timeout_s, "one connection attempt: resolve, connect, hello");
+  r.add("client.reply_timeout_s", &c.reply_timeout_s, "wait for a command's reply");
+  r.add("client.udp_lease_s", &c.udp_lease_s, "perceptd's net.udp_lease_s; a UDP subscription is renewed at a third");
+}
+
 std::vector<std::string> source_summary(const Sources& sources) {
   std::vector<std::string> lines;
   for (const auto& s : sources) {

@@ -12,6 +12,7 @@
 #include "cat/frame_queue.hpp"
 #include "client/client.hpp"
 #include "client/endpoint.hpp"
+#include "settings/registry.hpp"
 
 namespace percept::cat {
 
@@ -38,6 +39,9 @@ void start_udp(Sources& out, const client::Endpoint& server, std::uint16_t port,
                FrameQueue& queue, const std::atomic<bool>& stop);
 void start_multicast(Sources& out, const client::Endpoint& group, const std::string& interface_address,
                      FrameQueue& queue, const std::atomic<bool>& stop);
+
+// The client.* settings (clients/README.md) into `c`.
+void register_client_settings(settings::Registry& r, client::ClientOptions& c);
 
 // Counters of every source, one line each.
 std::vector<std::string> source_summary(const Sources& sources);

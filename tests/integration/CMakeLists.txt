@@ -91,3 +91,12 @@ if(TARGET percept-avrsim)
     "${PROJECT_SOURCE_DIR}/models" 25510 "${PERCEPT_PYTHON3}")
   set_tests_properties(ClientsAgainstPerceptd PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
 endif()
+
+# Two robots on one machine: two perceptd --sim on their own scenarios and
+# percept-team merging their views of the ball.
+if(TARGET percept-avrsim)
+  add_test(NAME TeamViewOfTwoPerceptd COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/team_perceptd_test.sh"
+    "$<TARGET_FILE:perceptd>" "$<TARGET_FILE:percept-team>" "$<TARGET_FILE:percept-cat>"
+    "${PROJECT_SOURCE_DIR}/models" "${PROJECT_SOURCE_DIR}/sim/scenarios" "${PERCEPT_PYTHON3}")
+  set_tests_properties(TeamViewOfTwoPerceptd PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE)
+endif()

@@ -52,6 +52,10 @@ add_executable(percept_client_tests client_codec_test.cpp client_tcp_test.cpp cl
 target_link_libraries(percept_client_tests PRIVATE
   percept_client percept_cat_core percept_fake_perceptd percept_testsupport GTest::gtest_main percept_warnings)
 gtest_discover_tests(percept_client_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 30)
+# percept-team's merging: pure functions, no network.
+add_executable(percept_team_tests team_test.cpp)
+target_link_libraries(percept_team_tests PRIVATE percept_team_core GTest::gtest_main percept_warnings)
+gtest_discover_tests(percept_team_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 30)
 
 # The vision tests again on the plain paths (vision/haar/cpu_features.hpp):
 # they must give the same answers as the AVX2 ones.

@@ -1,0 +1,100 @@
+#include "team/team_options.hpp"
+
+#include <iostream>
+
+#include "cli/standard_options.hpp"
+#include "logging/logging.hpp"
+
+namespace percept::team {
+
+namespace po = boost::program_options;
+
+namespace {
+
+constexpr const char* kSummary =
+    "Shows one view of a team of robots: subscribes to each perceptd (HOST[:PORT] ...,\n"
+    "TCP, default localhost) or receives every robot's frames from a multicast group\n"
+    "(--multicast), and every --interval prints each robot's latest objects and their\n"
+    "age, which robot sees the ball and how far, and, from the robots whose frames\n"
+    "carry a field pose, the ball and the robots merged in field coordinates.";
+
+void register_settings(settings::Registry& r, TeamOptions& o) {
+  auto& f = o.view.fuse;
+  r.add("team.ball_gate_cm", &f.ball_gate_cm, "observations of one ball lie within this of its merged position, cm");
+  r.add("team.robot_gate_cm", &f.robot_gate_cm, "observations of one robot lie within this of its merged position, cm");
+  r.add("team.min_range_cm", &f.min_range_cm,
+        "the merge weighs each observation by 1 / range; ranges below this count as this, cm");
+  r.add("team.max_age_ms", &o.view.max_age_ms,
+        "a robot's latest frame older than this (now - t_capture_us) is stale: shown, not merged; 0: never stale");
+  cat::register_client_settings(r, o.source.client);
+  r.add_choice("log.level", &o.log_level, log_level_names(), "least severe log level shown (stderr)");
+}
+
+struct Raw {
+  std::vector<std::string> hosts;
+  std::string format = "table", wire = "proto", multicast;
+};
+
+void add_options(po::options_description& desc, Raw& raw, TeamOptions& o) {
+  desc.add_options()
+      ("host", po::value(&raw.hosts)->value_name("HOST[:PORT]"), "a robot's perceptd (positional, repeatable)")
+      ("format", po::value(&raw.format)->default_value("table"), "output: table (a block a view) or json (a line a view)")
+      ("wire", po::value(&raw.wire)->default_value("proto"), "TCP format: proto (port 5510) or text (port 5511)")
+      ("interval", po::value(&o.interval_s)->default_value(0.5)->value_name("SECONDS"), "time between views")
+      ("count", po::value(&o.count)->default_value(0), "stop after this many views; 0: no limit")
+      ("duration", po::value(&o.duration_s)->default_value(0.0)->value_name("SECONDS"), "stop after this long; 0: no limit")
+      ("multicast", po::value(&raw.multicast)->value_name("GROUP:PORT"), "receive the multicast group (perceptd's default 239.255.80.67:5513)")
+      ("interface", po::value(&o.interface_address)->value_name("ADDR"), "multicast: the interface's address (default: the system's choice)");
+}
+
+// Checks and converts what add_options read; an error message or "".
+std::string apply(const Raw& raw, TeamOptions& o) {
+  const auto format = view_format_from_name(raw.format);
+  if (!format) return "--format must be table or json";
+  o.format = *format;
+  const auto wire = client::wire_from_name(raw.wire);
+  if (!wire) return "--wire must be proto or text";
+  o.source.client.wire = *wire;
+  if (!(o.interval_s > 0)) return "--interval must be over 0";
+  if (o.duration_s < 0) return "--duration must not be negative";
+  const auto& f = o.view.fuse;
+  if (f.ball_gate_cm < 0 || f.robot_gate_cm < 0 || !(f.min_range_cm > 0)) {
+    return "team.*_gate_cm must not be negative and team.min_range_cm must be over 0";
+  }
+  if (!raw.multicast.empty()) {
+    o.multicast = client::parse_endpoint(raw.multicast, client::kMulticastPort);
+    if (!o.multicast) return "--multicast expects GROUP:PORT, e.g. 239.255.80.67:5513";
+  }
+  for (const auto& h : raw.hosts) {
+    auto e = client::parse_endpoint(h, client::default_port(*wire));
+    if (!e) return "bad HOST[:PORT] '" + h + "'";
+    o.hosts.push_back(*e);
+  }
+  if (o.hosts.empty() && !o.multicast) o.hosts.push_back({"localhost", client::default_port(*wire)});
+  return "";
+}
+
+}  // namespace
+
+std::optional<int> parse_team_options(int argc, const char* const* argv, TeamOptions& out) {
+  settings::Registry registry;
+  register_settings(registry, out);
+  cli::StandardOptions standard;
+  po::options_description desc("Options");
+  cli::add_standard_options(desc, standard);
+  Raw raw;
+  add_options(desc, raw, out);
+  po::positional_options_description positional;
+  positional.add("host", -1);
+  po::variables_map vm;
+  if (auto code = cli::parse(argc, argv, "percept-team", kSummary, desc, standard, registry, vm, &positional)) {
+    return code;
+  }
+  if (const auto error = apply(raw, out); !error.empty()) {
+    std::cerr << "percept-team: " << error << " (try --help)\n";
+    return 2;
+  }
+  return std::nullopt;
+}
+
+}  // namespace percept::team
