@@ -1,7 +1,8 @@
 #include "team/fusion.hpp"
 
 #include <algorithm>
-#include <tuple>
+#include <cstddef>
+#include <utility>
 
 namespace percept::team {
 
@@ -44,20 +45,37 @@ v1::ObjectKind robot_kind(const std::vector<Observation>& seen) {
   return v1::OBSTACLE;
 }
 
-bool seen_by(const Fused& f, std::uint32_t robot_id) {
-  return std::any_of(f.seen.begin(), f.seen.end(), [robot_id](const Observation& o) { return o.robot_id == robot_id; });
+bool share_a_robot(const Fused& a, const Fused& b) {
+  for (const auto& x : a.seen) {
+    for (const auto& y : b.seen) {
+      if (x.robot_id == y.robot_id) return true;
+    }
+  }
+  return false;
 }
 
-// The group `o` belongs to, or nullptr.
-Fused* nearest_group(std::vector<Fused>& groups, const Observation& o, double gate_cm) {
-  Fused* best = nullptr;
-  double best_d = gate_cm;
-  for (auto& g : groups) {
-    if (g.thing != o.thing || seen_by(g, o.robot_id)) continue;
-    const double d = distance_cm(g.at, o.at);
-    if (d <= best_d) {
-      best = &g;
-      best_d = d;
+double nearest_range(const Fused& f) {
+  double r = f.seen.front().range_cm;
+  for (const auto& o : f.seen) r = std::min(r, o.range_cm);
+  return r;
+}
+
+// The two groups nearest each other that may merge: same thing, within its
+// gate, no robot in both. nullopt: none may.
+std::optional<std::pair<std::size_t, std::size_t>> closest_pair(const std::vector<Fused>& groups,
+                                                                const FuseSettings& s) {
+  std::optional<std::pair<std::size_t, std::size_t>> best;
+  double best_d = 0;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    for (std::size_t j = i + 1; j < groups.size(); ++j) {
+      const Fused &a = groups[i], &b = groups[j];
+      const double gate = a.thing == Thing::kBall ? s.ball_gate_cm : s.robot_gate_cm;
+      if (a.thing != b.thing || share_a_robot(a, b)) continue;
+      const double d = distance_cm(a.at, b.at);
+      if (d <= gate && (!best || d < best_d)) {
+        best = {i, j};
+        best_d = d;
+      }
     }
   }
   return best;
@@ -65,25 +83,24 @@ Fused* nearest_group(std::vector<Fused>& groups, const Observation& o, double ga
 
 }  // namespace
 
-std::vector<Fused> fuse(std::vector<Observation> observations, const FuseSettings& settings) {
-  std::stable_sort(observations.begin(), observations.end(), [](const Observation& a, const Observation& b) {
-    return std::tie(a.thing, a.range_cm, a.robot_id) < std::tie(b.thing, b.range_cm, b.robot_id);
-  });
+std::vector<Fused> fuse(const std::vector<Observation>& observations, const FuseSettings& settings) {
   std::vector<Fused> groups;
-  for (const auto& o : observations) {
-    const double gate = o.thing == Thing::kBall ? settings.ball_gate_cm : settings.robot_gate_cm;
-    if (Fused* g = nearest_group(groups, o, gate)) {
-      g->seen.push_back(o);
-      g->at = weighted_mean(g->seen, settings.min_range_cm);
-    } else {
-      groups.push_back({o.thing, o.kind, o.at, {o}});
-    }
+  for (const auto& o : observations) groups.push_back({o.thing, o.kind, o.at, {o}});
+  while (const auto pair = closest_pair(groups, settings)) {
+    Fused& into = groups[pair->first];
+    auto& from = groups[pair->second].seen;
+    into.seen.insert(into.seen.end(), from.begin(), from.end());
+    into.at = weighted_mean(into.seen, settings.min_range_cm);
+    groups.erase(groups.begin() + static_cast<std::ptrdiff_t>(pair->second));
   }
   for (auto& g : groups) {
     std::sort(g.seen.begin(), g.seen.end(),
               [](const Observation& a, const Observation& b) { return a.robot_id < b.robot_id; });
     if (g.thing == Thing::kRobot) g.kind = robot_kind(g.seen);
   }
+  std::stable_sort(groups.begin(), groups.end(), [](const Fused& a, const Fused& b) {
+    return std::make_pair(a.thing, nearest_range(a)) < std::make_pair(b.thing, nearest_range(b));
+  });
   return groups;
 }
 

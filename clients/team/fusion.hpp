@@ -30,9 +30,12 @@ struct Observation {
 };
 
 struct FuseSettings {
-  double ball_gate_cm = 30;   // observations of one ball are at most this far from its fused position
+  double ball_gate_cm = 30;   // groups of one ball's observations merge when their positions are this near
   double robot_gate_cm = 40;  // likewise for a robot (18 cm across, seen at its near side)
   double min_range_cm = 10;   // ranges below count as this in the weight
+  // A robot's range is to its near side: its point is put this much
+  // farther along the bearing, at its centre (robots are 18 cm across).
+  double robot_radius_cm = 9;
 };
 
 struct Fused {
@@ -48,10 +51,11 @@ struct Fused {
 double weight(double range_cm, double min_range_cm);
 FieldPoint weighted_mean(const std::vector<Observation>& seen, double min_range_cm);
 
-// Groups the observations: each, nearest range first, joins the nearest
-// group of its thing within the gate that has none from the same robot
-// (one robot seeing two balls sees two balls), or starts a new group.
-// Balls first, then robots, each in the order their groups began.
-std::vector<Fused> fuse(std::vector<Observation> observations, const FuseSettings& settings);
+// Groups the observations: each starts a group, then the two nearest
+// groups of one thing (distance between their merged positions) are merged
+// while they are within the gate and no robot is in both (one robot seeing
+// two balls sees two balls). Order-free: the pair that fits best goes first.
+// Balls first, then robots, each by the nearest range it was seen at.
+std::vector<Fused> fuse(const std::vector<Observation>& observations, const FuseSettings& settings);
 
 }  // namespace percept::team

@@ -20,10 +20,12 @@ constexpr const char* kSummary =
 
 void register_settings(settings::Registry& r, TeamOptions& o) {
   auto& f = o.view.fuse;
-  r.add("team.ball_gate_cm", &f.ball_gate_cm, "observations of one ball lie within this of its merged position, cm");
-  r.add("team.robot_gate_cm", &f.robot_gate_cm, "observations of one robot lie within this of its merged position, cm");
+  r.add("team.ball_gate_cm", &f.ball_gate_cm, "two groups of ball observations from different robots merge when their positions are this near, cm");
+  r.add("team.robot_gate_cm", &f.robot_gate_cm, "likewise for robots (teammate, opponent, obstacle), cm");
   r.add("team.min_range_cm", &f.min_range_cm,
         "the merge weighs each observation by 1 / range; ranges below this count as this, cm");
+  r.add("team.robot_radius_cm", &f.robot_radius_cm,
+        "a robot is ranged at its near side: its field point is put this much farther, at its centre, cm");
   r.add("team.max_age_ms", &o.view.max_age_ms,
         "a robot's latest frame older than this (now - t_capture_us) is stale: shown, not merged; 0: never stale");
   cat::register_client_settings(r, o.source.client);
@@ -58,8 +60,8 @@ std::string apply(const Raw& raw, TeamOptions& o) {
   if (!(o.interval_s > 0)) return "--interval must be over 0";
   if (o.duration_s < 0) return "--duration must not be negative";
   const auto& f = o.view.fuse;
-  if (f.ball_gate_cm < 0 || f.robot_gate_cm < 0 || !(f.min_range_cm > 0)) {
-    return "team.*_gate_cm must not be negative and team.min_range_cm must be over 0";
+  if (f.ball_gate_cm < 0 || f.robot_gate_cm < 0 || f.robot_radius_cm < 0 || !(f.min_range_cm > 0)) {
+    return "team.*_gate_cm and team.robot_radius_cm must not be negative, team.min_range_cm must be over 0";
   }
   if (!raw.multicast.empty()) {
     o.multicast = client::parse_endpoint(raw.multicast, client::kMulticastPort);

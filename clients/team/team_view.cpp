@@ -18,7 +18,7 @@ RobotRow row_of(const v1::Frame& frame, Micros now_us, double max_age_ms) {
   for (const auto& o : frame.objects()) {
     const Seen s{o.kind(), o.bearing_deg(), o.range_cm()};
     row.objects.push_back(s);
-    if (s.kind == v1::BALL && (!row.ball || s.range_cm < row.ball->range_cm)) row.ball = s;
+    if (s.kind == v1::BALL && s.placed() && (!row.ball || s.range_cm < row.ball->range_cm)) row.ball = s;
   }
   return row;
 }
@@ -39,14 +39,16 @@ std::optional<std::uint32_t> identity(const Fused& f, const std::vector<RobotRow
 
 }  // namespace
 
-std::vector<Observation> observations(const v1::Frame& frame) {
+std::vector<Observation> observations(const v1::Frame& frame, const FuseSettings& settings) {
   std::vector<Observation> out;
   if (!frame.has_field_pose()) return out;
   const FieldPose pose = pose_of(frame.field_pose());
   for (const auto& o : frame.objects()) {
     const auto thing = thing_of(o.kind());
     if (!thing || o.range_cm() <= 0) continue;  // no range: no point on the field
-    out.push_back({frame.robot_id(), *thing, o.kind(), to_field(pose, o.bearing_deg(), o.range_cm()), o.range_cm()});
+    const double to_centre_cm = *thing == Thing::kRobot ? settings.robot_radius_cm : 0.0;
+    out.push_back({frame.robot_id(), *thing, o.kind(), to_field(pose, o.bearing_deg(), o.range_cm() + to_centre_cm),
+                   o.range_cm()});
   }
   return out;
 }
@@ -63,10 +65,10 @@ TeamView make_view(const std::map<std::uint32_t, v1::Frame>& latest, Micros now_
       view.nearest_to_ball = row.robot_id;
       nearest = row.ball->range_cm;
     }
-    const auto seen = observations(frame);
+    const auto seen = observations(frame, settings.fuse);
     all.insert(all.end(), seen.begin(), seen.end());
   }
-  view.fused = fuse(std::move(all), settings.fuse);
+  view.fused = fuse(all, settings.fuse);
   for (const auto& f : view.fused) {
     view.fused_identity.push_back(f.thing == Thing::kRobot ? identity(f, view.robots, settings.fuse.robot_gate_cm)
                                                            : std::nullopt);

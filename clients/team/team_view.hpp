@@ -25,7 +25,8 @@ struct ViewSettings {
 
 struct Seen {
   v1::ObjectKind kind = v1::OBJECT_KIND_UNSPECIFIED;
-  double bearing_deg = 0, range_cm = 0;
+  double bearing_deg = 0, range_cm = 0;  // range 0: not known (perceptd had no head pose yet)
+  bool placed() const { return range_cm > 0; }
 };
 
 struct RobotRow {
@@ -35,7 +36,7 @@ struct RobotRow {
   bool stale = false;            // older than max_age_ms
   std::optional<FieldPose> pose;
   std::vector<Seen> objects;
-  std::optional<Seen> ball;  // the nearest ball it sees
+  std::optional<Seen> ball;  // the nearest ball it sees with a range
 };
 
 struct TeamView {
@@ -52,7 +53,8 @@ struct TeamView {
 // monotonic clock, the clock of the frames' t_capture_us.
 TeamView make_view(const std::map<std::uint32_t, v1::Frame>& latest, Micros now_us, const ViewSettings& settings);
 
-// The frame's objects that fusion merges, as field points (none without a field pose).
-std::vector<Observation> observations(const v1::Frame& frame);
+// The frame's objects that fusion merges, as field points (none without a
+// field pose); a robot's point is its centre (FuseSettings::robot_radius_cm).
+std::vector<Observation> observations(const v1::Frame& frame, const FuseSettings& settings);
 
 }  // namespace percept::team

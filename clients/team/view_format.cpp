@@ -36,7 +36,9 @@ std::string table_robot(const RobotRow& r) {
                  : std::string("        -       -      -");
   line += r.ball ? fmt("  %6.1f %6.1f ", r.ball->range_cm, r.ball->bearing_deg) : std::string("       -      - ");
   if (r.objects.empty()) line += " -";
-  for (const auto& o : r.objects) line += fmt(" %s %.1f/%.0f", kind(o.kind).c_str(), o.bearing_deg, o.range_cm);
+  for (const auto& o : r.objects) {
+    line += o.placed() ? fmt(" %s %.1f/%.0f", kind(o.kind).c_str(), o.bearing_deg, o.range_cm) : " " + kind(o.kind) + " -";
+  }
   return line;
 }
 
@@ -58,6 +60,7 @@ std::string table(const TeamView& v, std::uint64_t number) {
 }
 
 std::string json_seen(const Seen& s) {
+  if (!s.placed()) return fmt(R"({"kind":"%s"})", kind(s.kind).c_str());
   return fmt(R"({"kind":"%s","bearing_deg":%.2f,"range_cm":%.1f})", kind(s.kind).c_str(), s.bearing_deg, s.range_cm);
 }
 

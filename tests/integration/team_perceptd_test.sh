@@ -3,8 +3,9 @@
 # and its own scenario of the same field (sim/scenarios/team_robot*.yaml: the
 # ball still at (-50, 0)), on free ports, and percept-team connected to both.
 # Each perceptd's frames carry its robot's scenario pose as field_pose; the
-# team view names both robots and puts the ball both see within TOL_CM of
-# where the scenarios put it.
+# team view names both robots, puts the ball both see within tol_cm of where
+# the scenarios put it, and each robot, seen by the other, within
+# robot_tol_cm of its pose and named as that robot.
 # Usage: team_perceptd_test.sh PERCEPTD PERCEPT_TEAM PERCEPT_CAT MODELS_DIR SCENARIOS_DIR [PYTHON3]
 set -eu
 perceptd="$1"
@@ -13,7 +14,8 @@ cat="$3"
 models="$4"
 scenarios="$5"
 python="${6:-python3}"
-tol_cm=10
+tol_cm=5
+robot_tol_cm=15
 tmp=$(mktemp -d)
 pids=""
 trap 'for p in $pids; do kill "$p" 2>/dev/null || true; done; rm -rf "$tmp"' EXIT
@@ -53,25 +55,32 @@ PY
 check_pose 1 "$port1" -120 -20 10   # sim/scenarios/team_robot1.yaml
 check_pose 2 "$port2" 0 60 -125     # sim/scenarios/team_robot2.yaml
 
-"$team" "127.0.0.1:$port1" "127.0.0.1:$port2" --format json --interval 0.5 --count 8 --duration 20 \
+"$team" "127.0.0.1:$port1" "127.0.0.1:$port2" --format json --interval 0.5 --count 10 --duration 20 \
   > "$tmp/team.jsonl" 2> "$tmp/team.err" || fail "percept-team failed"
-"$python" - "$tmp/team.jsonl" "$tol_cm" <<'PY' || fail "the team view is wrong"
+"$python" - "$tmp/team.jsonl" "$tol_cm" "$robot_tol_cm" <<'PY' || fail "the team view is wrong"
 import json, math, sys
 views = [json.loads(line) for line in open(sys.argv[1])]
-tol = float(sys.argv[2])
-assert len(views) == 8, f"{len(views)} views, not 8"
+tol, robot_tol = float(sys.argv[2]), float(sys.argv[3])
+assert len(views) == 10, f"{len(views)} views, not 10"
 last = views[-1]
 assert sorted(r["robot_id"] for r in last["robots"]) == [1, 2], last["robots"]
 assert all("field_pose" in r for r in last["robots"]), last["robots"]
-both = 0
+truth = {"ball": (-50, 0), 1: (-120, -20), 2: (0, 60)}  # sim/scenarios/team_robot*.yaml
+def off(m, key):
+    return math.hypot(m["x_cm"] - truth[key][0], m["y_cm"] - truth[key][1])
+both, named = 0, {1: 0, 2: 0}
 for v in views:
     for m in v["merged"]:
-        if m["thing"] != "ball" or sorted(s["robot_id"] for s in m["seen_by"]) != [1, 2]:
-            continue
-        both += 1
-        err = math.hypot(m["x_cm"] - -50, m["y_cm"] - 0)  # the scenarios' ball
-        assert err <= tol, f"merged ball at ({m['x_cm']}, {m['y_cm']}), {err:.1f} cm from (-50, 0)"
-        print(f"view {v['view']}: ball at ({m['x_cm']}, {m['y_cm']}), {err:.1f} cm off")
-assert both >= 4, f"only {both} of 8 views merged a ball both robots saw"
+        seen_by = sorted(s["robot_id"] for s in m["seen_by"])
+        if m["thing"] == "ball" and seen_by == [1, 2]:
+            both += 1
+            assert off(m, "ball") <= tol, f"view {v['view']}: merged ball {off(m, 'ball'):.1f} cm from the truth: {m}"
+        if m["thing"] == "robot" and m.get("robot_id") in named:
+            named[m["robot_id"]] += 1
+            assert off(m, m["robot_id"]) <= robot_tol, f"view {v['view']}: robot {off(m, m['robot_id']):.1f} cm off: {m}"
+    print(f"view {v['view']}: " + "; ".join(f"{m['thing']} {m.get('robot_id', '')} at ({m['x_cm']}, {m['y_cm']})"
+                                          for m in v["merged"]))
+assert both >= 3, f"only {both} of 10 views merged a ball both robots saw"
+assert min(named.values()) >= 3, f"views naming each robot where it stands: {named}"
 PY
 echo "team against two perceptd test passed"

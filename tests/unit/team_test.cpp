@@ -61,8 +61,8 @@ TEST(TeamFusion, TwoRobotsAtKnownPosesSeeOneBall) {
   see(a, v1::BALL, 0, 106);
   v1::Frame b = frame_at(2, {0, -50, 90});
   see(b, v1::BALL, 0, 53);
-  auto seen = observations(a);
-  const auto seen_b = observations(b);
+  auto seen = observations(a, {});
+  const auto seen_b = observations(b, {});
   ASSERT_EQ(seen.size(), 1u);
   ASSERT_EQ(seen_b.size(), 1u);
   EXPECT_NEAR(seen[0].at.x_cm, 6, kTol);
@@ -80,6 +80,24 @@ TEST(TeamFusion, TwoRobotsAtKnownPosesSeeOneBall) {
   EXPECT_EQ(fused[0].seen[1].robot_id, 2u);
 }
 
+TEST(TeamView, ARobotsPointIsItsCentreBeyondTheSideSeen) {
+  v1::Frame f = frame_at(4, {10, 20, 90});
+  see(f, v1::OBSTACLE, 0, 100);
+  see(f, v1::BALL, 0, 100);
+  see(f, v1::GOAL, 0, 200);  // not merged
+  FuseSettings s;
+  s.robot_radius_cm = 9;
+  const auto seen = observations(f, s);
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0].thing, Thing::kRobot);
+  EXPECT_NEAR(seen[0].at.x_cm, 10, kTol);
+  EXPECT_NEAR(seen[0].at.y_cm, 129, kTol);
+  EXPECT_NEAR(seen[0].range_cm, 100, kTol);  // the weight keeps the range measured
+  EXPECT_NEAR(seen[1].at.y_cm, 120, kTol);
+  f.clear_field_pose();
+  EXPECT_TRUE(observations(f, s).empty());
+}
+
 TEST(TeamFusion, TheGateKeepsTwoBallsApart) {
   const std::vector<Observation> seen{ball(1, 0, 0, 100), ball(2, 50, 0, 60)};
   FuseSettings narrow;
@@ -88,7 +106,7 @@ TEST(TeamFusion, TheGateKeepsTwoBallsApart) {
   ASSERT_EQ(apart.size(), 2u);
   EXPECT_EQ(apart[0].seen.size(), 1u);
   EXPECT_EQ(apart[1].seen.size(), 1u);
-  // Nearest range first: robot 2's ball (60 cm) starts the first group.
+  // By nearest range: robot 2's ball (60 cm) first.
   EXPECT_NEAR(apart[0].at.x_cm, 50, kTol);
   EXPECT_NEAR(apart[1].at.x_cm, 0, kTol);
   FuseSettings wide;
@@ -101,8 +119,8 @@ TEST(TeamFusion, TheGateKeepsTwoBallsApart) {
 TEST(TeamFusion, OneRobotSeeingTwoBallsSeesTwoBalls) {
   const auto fused = fuse({ball(1, 0, 0, 80), ball(1, 10, 0, 90), ball(2, 9, 0, 40)}, {});
   ASSERT_EQ(fused.size(), 2u);
-  // Robot 2's ball at 9 goes first; robot 1's at 10 joins it, robot 1's at 0
-  // cannot join a group robot 1 is in already.
+  // Robot 1's balls at 0 and 10 cannot merge; robot 2's at 9 is nearer the
+  // one at 10, and then the one at 0 cannot join a group robot 1 is in.
   ASSERT_EQ(fused[0].seen.size(), 2u);
   EXPECT_NEAR(fused[0].at.x_cm, (9.0 / 40 + 10.0 / 90) / (1.0 / 40 + 1.0 / 90), kTol);
   ASSERT_EQ(fused[1].seen.size(), 1u);
@@ -134,15 +152,15 @@ TEST(TeamFusion, ARobotsKindIsWhatMoreOfItsObserversSay) {
 }
 
 // Robot 1 at (-100, 0) facing +x and robot 2 at (50, 0) facing -x see each
-// other 150 cm ahead and the ball between them.
+// other (the near side 141 cm ahead, the centre 150) and the ball between them.
 std::map<std::uint32_t, v1::Frame> facing_pair() {
   std::map<std::uint32_t, v1::Frame> latest;
   latest[1] = frame_at(1, {-100, 0, 0}, 1'000'000);
-  see(latest[1], v1::OBSTACLE, 0, 150);
+  see(latest[1], v1::OBSTACLE, 0, 141);
   see(latest[1], v1::BALL, 0, 100);
   see(latest[1], v1::GOAL, 20, 300);
   latest[2] = frame_at(2, {50, 0, 180}, 1'020'000);
-  see(latest[2], v1::TEAMMATE, 0, 150);
+  see(latest[2], v1::TEAMMATE, 0, 141);
   see(latest[2], v1::BALL, 0, 50);
   return latest;
 }
@@ -183,6 +201,24 @@ TEST(TeamView, AStaleFrameIsShownButNotMergedAndAFrameWithoutPoseIsNotMerged) {
   EXPECT_EQ(view.nearest_to_ball, 2u);  // it still sees the ball, without a pose
 }
 
+TEST(TeamView, AnObjectWithoutARangeIsShownButIsNobodysBall) {
+  std::map<std::uint32_t, v1::Frame> latest;
+  latest[5] = frame_at(5, {0, 0, 0});
+  see(latest[5], v1::BALL, 0, 0);  // perceptd without the head's pose yet
+  see(latest[5], v1::OBSTACLE, 0, 0);
+  latest[6] = frame_at(6, {0, 0, 0});
+  see(latest[6], v1::BALL, 10, 200);
+  const auto view = make_view(latest, 1'000'000, {});
+  EXPECT_FALSE(view.robots[0].ball.has_value());
+  EXPECT_EQ(view.nearest_to_ball, 6u);
+  ASSERT_EQ(view.fused.size(), 1u);
+  EXPECT_EQ(view.fused[0].seen[0].robot_id, 6u);
+  const std::string table = format_view(view, 1, ViewFormat::kTable);
+  EXPECT_NE(table.find("-  ball - obstacle -\n"), std::string::npos) << table;
+  EXPECT_NE(format_view(view, 1, ViewFormat::kJson).find(R"("objects":[{"kind":"ball"},{"kind":"obstacle"}])"),
+            std::string::npos);
+}
+
 TEST(TeamFormat, JsonIsOneObjectWithTheViewsNumbers) {
   const auto view = make_view(facing_pair(), 1'050'000, {});
   const std::string line = format_view(view, 3, ViewFormat::kJson);
@@ -208,10 +244,10 @@ TEST(TeamFormat, TheTableHasARowPerRobotAndPerMergedThing) {
   const auto view = make_view(facing_pair(), 1'050'000, {});
   const std::string table = format_view(view, 1, ViewFormat::kTable);
   EXPECT_EQ(table.rfind("view 1 robots=2 nearest_to_ball=2\n", 0), 0u) << table;
-  EXPECT_NE(table.find("\n    1        7     50.0   -100.0     0.0    0.0   100.0    0.0  ball"), std::string::npos)
+  EXPECT_NE(table.find("\n    1        7     50.0   -100.0     0.0    0.0   100.0    0.0  obstacle 0.0/141 ball 0.0/100"), std::string::npos)
       << table;
   EXPECT_NE(table.find("\nball   ball          0.0     0.0  1:100 2:50\n"), std::string::npos) << table;
-  EXPECT_NE(table.find("obstacle     50.0     0.0  1:150  (robot 2)"), std::string::npos) << table;
+  EXPECT_NE(table.find("obstacle     50.0     0.0  1:141  (robot 2)"), std::string::npos) << table;
   EXPECT_EQ(view_format_from_name("json"), ViewFormat::kJson);
   EXPECT_FALSE(view_format_from_name("csv").has_value());
 }
