@@ -4,18 +4,17 @@
 # own place (share/percept/scenarios/team_robot1.yaml, team_robot2.yaml: both
 # look at the ball at (-50, 0)); team is percept-team on both, printing the
 # merged view every half second. percept-cat on both: --profile client.
-# perceptd has no simulator seed setting (the renderer's noise is seeded
-# alike in both); the two differ by robot.id and scenario.
+# Each has its own robot.id, scenario and camera noise seed (sim.seed).
 services:
   robot1:
     build: {context: .., dockerfile: docker/Dockerfile}
     image: percept
-    command: ["--sim=/opt/percept/share/percept/scenarios/team_robot1.yaml", "--set", "robot.id=1"]
+    command: ["--sim=/opt/percept/share/percept/scenarios/team_robot1.yaml", "--set", "robot.id=1", "--set", "sim.seed=1"]
     restart: unless-stopped
   robot2:
     image: percept
     depends_on: [robot1]   # robot1 builds the shared image
-    command: ["--sim=/opt/percept/share/percept/scenarios/team_robot2.yaml", "--set", "robot.id=2"]
+    command: ["--sim=/opt/percept/share/percept/scenarios/team_robot2.yaml", "--set", "robot.id=2", "--set", "sim.seed=2"]
     restart: unless-stopped
   team:
     image: percept

@@ -3,11 +3,9 @@
 # (team_robot2.yaml) is the same field seen from robot 2. The ball and the
 # robots stand still, so the ball's field position is known: (-50, 0).
 # Robot 1 sees it 72.8 cm away at 5.9 deg left, and robot 2 at 144 cm, 23.7 deg left.
-# The head's tilt is a keyframe: perceptd --sim overwrites self's pan and
-# tilt with the firmware's each frame, so they would hold it only at (0, 0).
 duration_s: 3600
 lux: 780
-self: {x: -120, y: -20, heading: 10, head: [[0, 0, 20]]}
+self: {x: -120, y: -20, heading: 10, tilt: 20}
 ball: {x: -50, y: 0}
 robots:
   - {team: yellow, id: 2, x: 0, y: 60, heading: -125}

@@ -3,7 +3,7 @@
 # robot 1 at 144 cm, 21.3 deg right.
 duration_s: 3600
 lux: 780
-self: {x: 0, y: 60, heading: -125, head: [[0, 0, 20]]}
+self: {x: 0, y: 60, heading: -125, tilt: 20}
 ball: {x: -50, y: 0}
 robots:
   - {team: yellow, id: 1, x: -120, y: -20, heading: 10}

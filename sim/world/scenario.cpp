@@ -56,6 +56,9 @@ Scenario Scenario::from_yaml(const std::string& yaml, const std::string& origin)
       if (const auto h = me["head"]) {
         for (const auto& k : h) s.head.push_back({k[0].as<double>(), k[1].as<double>(), k[2].as<double>()});
       }
+      // A fixed head is a keyframe too: perceptd --sim puts the firmware's
+      // pose into self each frame, and the setpoint must not follow it.
+      if (s.head.empty()) s.head.push_back({0, self.pan_deg, self.tilt_deg});
     }
     if (const auto b = root["ball"]) {
       s.world.ball.pos_cm = {num(b, "x", s.world.ball.pos_cm.x()), num(b, "y", s.world.ball.pos_cm.y())};

@@ -23,7 +23,7 @@ trap 'for p in $pids; do kill "$p" 2>/dev/null || true; done; rm -rf "$tmp"' EXI
 fail() { echo "team test: $*"; for f in "$tmp"/*.log "$tmp"/*.err; do [ -f "$f" ] && { echo "== $f"; tail -20 "$f"; }; done; exit 1; }
 
 for id in 1 2; do
-  "$perceptd" --sim="$scenarios/team_robot$id.yaml" --duration 40 --set robot.id=$id \
+  "$perceptd" --sim="$scenarios/team_robot$id.yaml" --duration 40 --set robot.id=$id --set sim.seed=$id \
     --set vision.models_dir="$models" --set net.proto_port=0 --set net.text_port=0 --set net.udp_port=0 \
     2> "$tmp/robot$id.log" &
   pids="$pids $!"

@@ -82,6 +82,16 @@ TEST(World, ScriptedPathsInterpolateAndRobotFrameRoundTrips) {
   EXPECT_TRUE(world_to_robot(me, robot_to_world(me, p)).isApprox(p));
 }
 
+// A head given as self's pan and tilt stays there when something else (the
+// firmware's reported pose, in perceptd --sim) is written into self later.
+TEST(Scenario, AFixedHeadIsASetpointThatSelfsPoseDoesNotMove) {
+  Scenario s = Scenario::from_yaml("self: {x: 0, y: 0, pan: 12, tilt: 20}\n", "fixed.yaml");
+  s.world.self.pan_deg = 0;
+  s.world.self.tilt_deg = 0;
+  EXPECT_EQ(s.head_at(3).first, 12);
+  EXPECT_EQ(s.head_at(3).second, 20);
+}
+
 TEST(Scenario, LoadsYamlAndNamesTheFileOnErrors) {
   const Scenario s = Scenario::from_yaml(
       "duration_s: 5\nlux: 600\nself: {x: 10, y: 20, heading: 30, head: [[0, 10, 30], [2, -10, 40]]}\n"
