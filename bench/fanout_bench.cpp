@@ -4,7 +4,7 @@
 // baseline (a copy of each frame per client, unbounded queues): server CPU
 // per frame, latency from t_sent_us to receipt (p50/p99), frames lost by the
 // clients that read, and how much the process grew.
-//   fanout_bench [--clients 1,10,100,1000] [--stalled 100] [--seconds 5] [--hz 60] [--json FILE]
+//   fanout_bench [--clients 1,10,100,1000] [--stalled 100] [--seconds 5] [--hz 60] [--threads 2] [--json FILE]
 #include <pthread.h>
 #include <sys/epoll.h>
 #include <sys/resource.h>
@@ -33,6 +33,7 @@ namespace {
 
 struct Setup {
   int clients = 0, stalled = 0;
+  unsigned threads = 2;  // net.fanout_threads
   bool naive = false;
   double seconds = 5, hz = 60;
 };
@@ -51,11 +52,21 @@ double rss_mb() {
   return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
+double clock_us(clockid_t id) {
+  timespec ts{};
+  if (clock_gettime(id, &ts) != 0) return 0;
+  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) / 1e3;
+}
+
 double thread_cpu_us(pthread_t t) {
   clockid_t id;
-  timespec ts{};
-  if (pthread_getcpuclockid(t, &id) != 0 || clock_gettime(id, &ts) != 0) return 0;
-  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) / 1e3;
+  return pthread_getcpuclockid(t, &id) == 0 ? clock_us(id) : 0;
+}
+
+// The server's CPU: the whole process's less the readers' and the
+// publisher's (this thread's), so the fan-out's helper threads count.
+double server_cpu_us(pthread_t reader) {
+  return clock_us(CLOCK_PROCESS_CPUTIME_ID) - thread_cpu_us(reader) - clock_us(CLOCK_THREAD_CPUTIME_ID);
 }
 
 // The readers: every connection on one epoll, each with its own decoder.
@@ -99,6 +110,7 @@ Figures run(const Setup& s) {
   c.bind_address = "127.0.0.1";
   c.proto_port = c.text_port = c.udp_port = 0;
   c.naive_fanout = s.naive;
+  c.fanout_threads = s.threads;
   c.max_clients = 4096;
   c.stall_timeout_s = 3600;  // the stalled ones stay for the whole run
   net::Server server(io, c, 1, nullptr);
@@ -119,7 +131,7 @@ Figures run(const Setup& s) {
   std::atomic<bool> stop{false};
   std::thread reader([&] { r.read_until(stop); });
 
-  const double rss0 = rss_mb(), cpu0 = thread_cpu_us(server_thread.native_handle());
+  const double rss0 = rss_mb(), cpu0 = server_cpu_us(reader.native_handle());
   const auto frames = static_cast<std::uint64_t>(s.seconds * s.hz);
   const Micros t0 = monotonic_now_us();
   for (std::uint64_t n = 1; n <= frames; ++n) {
@@ -135,7 +147,7 @@ Figures run(const Setup& s) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   Figures out;
   out.setup = s;
-  out.cpu_us_per_frame = (thread_cpu_us(server_thread.native_handle()) - cpu0) / static_cast<double>(frames);
+  out.cpu_us_per_frame = (server_cpu_us(reader.native_handle()) - cpu0) / static_cast<double>(frames);
   out.growth_mb = rss_mb() - rss0;
   stop = true;
   reader.join();
@@ -178,9 +190,9 @@ void print(const Figures& f) {
 std::string json_of(const Figures& f) {
   char b[512];
   std::snprintf(b, sizeof b,
-                "{\"fanout\":\"%s\",\"clients\":%d,\"stalled\":%d,\"hz\":%.0f,\"frames\":%llu,\"server_cpu_us_per_frame\":%.2f,"
+                "{\"fanout\":\"%s\",\"threads\":%u,\"clients\":%d,\"stalled\":%d,\"hz\":%.0f,\"frames\":%llu,\"server_cpu_us_per_frame\":%.2f,"
                 "\"p50_ms\":%.4f,\"p99_ms\":%.4f,\"max_ms\":%.4f,\"lost_by_readers\":%llu,\"server_drops\":%llu,\"growth_mb\":%.2f}",
-                f.setup.naive ? "naive" : "shared", f.setup.clients, f.setup.stalled, f.setup.hz,
+                f.setup.naive ? "naive" : "shared", f.setup.threads, f.setup.clients, f.setup.stalled, f.setup.hz,
                 static_cast<unsigned long long>(f.published), f.cpu_us_per_frame, f.p50_ms, f.p99_ms, f.max_ms,
                 static_cast<unsigned long long>(f.lost), static_cast<unsigned long long>(f.server_drops), f.growth_mb);
   return b;
@@ -199,9 +211,10 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--stalled")) stalled = std::atoi(arg());
     else if (!std::strcmp(argv[i], "--seconds")) base.seconds = std::atof(arg());
     else if (!std::strcmp(argv[i], "--hz")) base.hz = std::atof(arg());
+    else if (!std::strcmp(argv[i], "--threads")) base.threads = static_cast<unsigned>(std::atoi(arg()));
     else if (!std::strcmp(argv[i], "--json")) json = arg();
     else {
-      std::printf("usage: fanout_bench [--clients 1,10,100,1000] [--stalled 100] [--seconds 5] [--hz 60] [--json FILE]\n"
+      std::printf("usage: fanout_bench [--clients 1,10,100,1000] [--stalled 100] [--seconds 5] [--hz 60] [--threads 2] [--json FILE]\n"
                   "  each client count with the shared fan-out and the naive baseline, then the largest\n"
                   "  count beside --stalled clients that never read (0: skip)\n");
       return std::strcmp(argv[i], "--help") == 0 ? 0 : 2;

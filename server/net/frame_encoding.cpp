@@ -59,6 +59,11 @@ Buffer FrameEncodings::get(const View& view, Wire wire) {
   return slot;
 }
 
+Buffer FrameEncodings::made(const View& view, Wire wire) const {
+  const auto it = cache_.find({view, wire});
+  return it == cache_.end() ? Buffer{} : it->second;
+}
+
 Buffer FrameEncodings::datagram(const View& view, std::size_t max_bytes, Trim& trim) {
   auto& slot = datagrams_[{view, max_bytes}];
   if (!slot.first && slot.second != Trim::kTooLarge) {

@@ -33,6 +33,9 @@ class FrameEncodings {
 
   const v1::Frame& frame() const { return *frame_; }
   Buffer get(const View& view, Wire wire);
+  // A view and wire get() made before; null otherwise. Safe from several
+  // threads at once while nothing calls get() or datagram().
+  Buffer made(const View& view, Wire wire) const;
   // For a datagram of at most `max_bytes`: the whole frame when it fits,
   // else without free space, else without boxes, centroids, timings and IR;
   // null when even that is too large. `trim` says which.

@@ -28,6 +28,8 @@ void NetConfig::register_all(settings::Registry& r) {
   r.add("net.send_buffer_bytes", &send_buffer_bytes,
         "kernel send buffer per TCP client (SO_SNDBUF); small keeps frames in our counted queue, not the kernel's; "
         "0: the system's");
+  r.add("net.fanout_threads", &fanout_threads,
+        "threads that send each frame to the TCP clients (the caller and helpers); 1: all on the network thread");
   r.add("net.stall_timeout_s", &stall_timeout_s, "a client whose writes make no progress this long is disconnected");
   r.add("net.max_command_bytes", &max_command_bytes, "largest Protobuf command accepted");
   r.add("net.max_datagram_bytes", &max_datagram_bytes,

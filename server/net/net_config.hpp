@@ -29,6 +29,7 @@ struct NetConfig {
   MulticastConfig multicast;
   std::uint32_t max_clients = 2048;
   std::uint32_t queue_frames = 16;
+  std::uint32_t fanout_threads = 2;  // threads sending each frame (FanoutPool)
   std::uint32_t send_buffer_bytes = 65536;  // SO_SNDBUF; 0: the system's
   double stall_timeout_s = 5.0;
   std::uint32_t max_command_bytes = 4096;

@@ -1,5 +1,6 @@
 #include "net/server.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -24,6 +25,7 @@ Server::Server(asio::io_context& io, NetConfig config, std::uint32_t robot_id, H
       robot_id_(robot_id),
       head_(std::move(head)),
       lease_(seconds_us(config_.head_lease_s), config_.head_token),
+      pool_(std::max(1u, config_.fanout_threads)),
       sweep_timer_(io) {}
 
 Server::~Server() { stop(); }
@@ -154,11 +156,15 @@ void Server::publish(v1::Frame frame) {
 void Server::fan_out(std::shared_ptr<const v1::Frame> frame) {
   ++frames_;
   FrameEncodings encodings(std::move(frame));
-  // A session that a failed write closes leaves the map while we walk it.
   std::vector<std::shared_ptr<Session>> targets;
   targets.reserve(sessions_.size());
-  for (const auto& [id, s] : sessions_) targets.push_back(s);
-  for (const auto& s : targets) s->offer(encodings);
+  for (const auto& [id, s] : sessions_) {
+    const auto view = s->wants();
+    if (!view) continue;
+    if (!config_.naive_fanout) encodings.get(view->first, view->second);  // each view encoded once, before the shares
+    targets.push_back(s);
+  }
+  pool_.run(targets.size(), [&](std::size_t i) { targets[i]->offer(encodings); });
   udp_->send(encodings);
   encodings_ += encodings.encodings();
 }

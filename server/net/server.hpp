@@ -17,6 +17,7 @@
 #include <boost/asio.hpp>
 
 #include "net/commands.hpp"
+#include "net/fanout_pool.hpp"
 #include "net/head_lease.hpp"
 #include "net/net_config.hpp"
 #include "net/session.hpp"
@@ -79,6 +80,7 @@ class Server {
   std::vector<std::unique_ptr<Listener>> listeners_;
   std::map<std::uint64_t, std::shared_ptr<Session>> sessions_;
   std::unique_ptr<UdpFanout> udp_;
+  FanoutPool pool_;
   boost::asio::steady_timer sweep_timer_;
   std::uint64_t next_id_ = 1;
   std::uint16_t proto_port_ = 0, text_port_ = 0;

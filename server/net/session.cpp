@@ -116,14 +116,19 @@ void Session::command(const Result<Command>& parsed) {
   queue(std::make_shared<const std::string>(std::move(reply)), false);
 }
 
-void Session::offer(FrameEncodings& frame) {
+std::optional<std::pair<View, Wire>> Session::wants() const {
+  if (!subscribed_ || closing_ || closed_) return std::nullopt;
+  return std::pair{subscription_.view, figures_.wire};
+}
+
+void Session::offer(const FrameEncodings& frame) {
   if (!subscribed_ || closing_ || closed_) return;
   if (!rate_.pass(frame.frame().t_capture_us(), subscription_.max_rate_hz)) return;
   if (server_.config().naive_fanout) {
     queue(std::make_shared<const std::string>(encode_frame(frame.frame(), subscription_.view, figures_.wire)), true);
     return;
   }
-  queue(frame.get(subscription_.view, figures_.wire), true);
+  queue(frame.made(subscription_.view, figures_.wire), true);
 }
 
 void Session::queue(Buffer bytes, bool frame) {
@@ -212,7 +217,10 @@ void Session::close(std::string_view reason) {
   socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ec);
   socket_.close(ec);
   queue_.clear();
-  server_.session_closed(id(), reason);
+  // Told on the server's thread: a close can come from a fan-out share.
+  asio::post(socket_.get_executor(), [&server = server_, id = id(), why = std::string(reason)] {
+    server.session_closed(id, why);
+  });
 }
 
 }  // namespace percept::net

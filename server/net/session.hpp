@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,8 +37,13 @@ class Session : public std::enable_shared_from_this<Session> {
   Session(Server& server, boost::asio::ip::tcp::socket socket, Wire wire, std::uint64_t id);
 
   void start();  // the hello, then reading
-  // Queues the frame if the subscription wants it now.
-  void offer(FrameEncodings& frame);
+  // The view and wire this session's frames are encoded in; nullopt while
+  // it wants none.
+  std::optional<std::pair<View, Wire>> wants() const;
+  // Queues the frame if the subscription wants it now; `frame` must hold
+  // the encoding wants() names (FrameEncodings::get). Sessions may be
+  // offered a frame from several threads at once, each session from one.
+  void offer(const FrameEncodings& frame);
   void close(std::string_view reason);
   // True when a write has made no progress since `since_us`.
   bool stalled_since(Micros since_us) const { return writing_ && write_started_us_ < since_us; }

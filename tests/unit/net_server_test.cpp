@@ -3,6 +3,8 @@
 // after the stall timeout; one over net.max_clients is refused with an error.
 #include "net/server.hpp"
 
+#include <atomic>
+
 #include <future>
 #include <thread>
 
@@ -85,6 +87,41 @@ TEST(NetServer, OneClientOverTheMaximumIsRefusedWithAnError) {
   EXPECT_TRUE(third.wait_closed(2s));
   EXPECT_EQ(r.server().figures().refused, 1u);
   EXPECT_EQ(a.line(2s)->rfind("(hello", 0), 0u) << "the others are served";
+}
+
+TEST(FanoutPool, EachIndexOnceOverEveryShareAndRunAfterRun) {
+  FanoutPool pool(3);
+  EXPECT_EQ(pool.threads(), 3u);
+  for (const std::size_t n : {0u, 1u, 5u, 6u, 1000u}) {
+    std::vector<std::atomic<int>> hits(n);
+    pool.run(n, [&](std::size_t i) { ++hits[i]; });
+    for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(hits[i].load(), 1) << "n=" << n << " i=" << i;
+  }
+}
+
+// Many clients, so the frames go out over the pool's threads: every client
+// gets every frame, in order.
+TEST(NetServer, ManyClientsOverSeveralThreadsGetEveryFrameInOrder) {
+  NetConfig c;
+  c.fanout_threads = 2;
+  Running r(c);
+  std::vector<std::unique_ptr<testing::TcpProbe>> clients;
+  for (int i = 0; i < 24; ++i) clients.push_back(std::make_unique<testing::TcpProbe>("127.0.0.1", r.server().proto_port()));
+  r.wait_clients(24);
+  for (std::uint64_t n = 1; n <= 30; ++n) {
+    v1::Frame f = testing::random_frame(n);
+    f.set_frame_number(n);
+    r.server().publish(std::move(f));
+  }
+  for (auto& cl : clients) {
+    ASSERT_TRUE(cl->message(2s)->has_hello());
+    for (std::uint64_t n = 1; n <= 30; ++n) {
+      const auto m = cl->message(2s);
+      ASSERT_TRUE(m && m->has_frame());
+      EXPECT_EQ(m->frame().frame_number(), n);
+    }
+  }
+  EXPECT_EQ(r.server().figures().drops, 0u);
 }
 
 }  // namespace
