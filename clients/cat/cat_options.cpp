@@ -67,18 +67,8 @@ std::string apply(const Raw& raw, CatOptions& o) {
   s.set_paper_keys_only(raw.paper);
   if (raw.udp_port < -1 || raw.udp_port > 65535) return "--udp: a port is 0..65535";
   if (raw.udp_port >= 0) o.udp_port = static_cast<std::uint16_t>(raw.udp_port);
-  if (!raw.multicast.empty()) {
-    o.multicast = client::parse_endpoint(raw.multicast, client::kMulticastPort);
-    if (!o.multicast) return "--multicast expects GROUP:PORT, e.g. 239.255.80.67:5513";
-  }
   const auto default_port = o.udp_port ? client::kUdpCommandPort : client::default_port(*wire);
-  for (const auto& h : raw.hosts) {
-    auto e = client::parse_endpoint(h, default_port);
-    if (!e) return "bad HOST[:PORT] '" + h + "'";
-    o.hosts.push_back(*e);
-  }
-  if (o.hosts.empty() && !o.multicast) o.hosts.push_back({"localhost", default_port});
-  return "";
+  return parse_servers(raw.hosts, raw.multicast, default_port, o.hosts, o.multicast);
 }
 
 }  // namespace
@@ -86,19 +76,41 @@ std::string apply(const Raw& raw, CatOptions& o) {
 std::optional<int> parse_cat_options(int argc, const char* const* argv, CatOptions& out) {
   settings::Registry registry;
   register_settings(registry, out);
+  po::options_description desc;  // under the standard options' caption
+  Raw raw;
+  add_options(desc, raw, out);
+  return parse_program(argc, argv, "percept-cat", kSummary, registry, desc, [&] { return apply(raw, out); });
+}
+
+std::string parse_servers(const std::vector<std::string>& hosts, const std::string& multicast,
+                          std::uint16_t default_port, std::vector<client::Endpoint>& out_hosts,
+                          std::optional<client::Endpoint>& out_multicast) {
+  if (!multicast.empty()) {
+    out_multicast = client::parse_endpoint(multicast, client::kMulticastPort);
+    if (!out_multicast) return "--multicast expects GROUP:PORT, e.g. 239.255.80.67:5513";
+  }
+  for (const auto& h : hosts) {
+    auto e = client::parse_endpoint(h, default_port);
+    if (!e) return "bad HOST[:PORT] '" + h + "'";
+    out_hosts.push_back(*e);
+  }
+  if (out_hosts.empty() && !out_multicast) out_hosts.push_back({"localhost", default_port});
+  return "";
+}
+
+std::optional<int> parse_program(int argc, const char* const* argv, const char* program, const char* summary,
+                                 settings::Registry& registry, po::options_description& own,
+                                 const std::function<std::string()>& apply) {
   cli::StandardOptions standard;
   po::options_description desc("Options");
   cli::add_standard_options(desc, standard);
-  Raw raw;
-  add_options(desc, raw, out);
+  desc.add(own);
   po::positional_options_description positional;
   positional.add("host", -1);
   po::variables_map vm;
-  if (auto code = cli::parse(argc, argv, "percept-cat", kSummary, desc, standard, registry, vm, &positional)) {
-    return code;
-  }
-  if (const auto error = apply(raw, out); !error.empty()) {
-    std::cerr << "percept-cat: " << error << " (try --help)\n";
+  if (auto code = cli::parse(argc, argv, program, summary, desc, standard, registry, vm, &positional)) return code;
+  if (const auto error = apply(); !error.empty()) {
+    std::cerr << program << ": " << error << " (try --help)\n";
     return 2;
   }
   return std::nullopt;

@@ -33,19 +33,12 @@ cat::Sources start_sources(const cat::CatOptions& o, cat::FrameQueue& queue) {
   return sources;
 }
 
-bool all_done(const cat::Sources& sources) {
-  for (const auto& s : sources) {
-    if (!s->done) return false;
-  }
-  return true;
-}
-
 // Prints frames until the count, the duration, a signal, or every source ending.
 cat::FrameStats print_frames(const cat::CatOptions& o, cat::FrameQueue& queue, const cat::Sources& sources) {
   cat::FrameStats stats;
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.duration_s);
   if (const auto h = cat::header(o.format); !h.empty()) std::printf("%s\n", h.c_str());
-  while (!g_stop && !all_done(sources)) {
+  while (!g_stop && !cat::all_done(sources)) {
     if (o.duration_s > 0 && std::chrono::steady_clock::now() >= end) break;
     auto r = queue.pop(50ms);
     if (!r) continue;

@@ -156,4 +156,11 @@ std::vector<std::string> source_summary(const Sources& sources) {
   return lines;
 }
 
+bool all_done(const Sources& sources) {
+  for (const auto& s : sources) {
+    if (!s->done) return false;
+  }
+  return true;
+}
+
 }  // namespace percept::cat

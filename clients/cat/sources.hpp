@@ -45,5 +45,7 @@ void register_client_settings(settings::Registry& r, client::ClientOptions& c);
 
 // Counters of every source, one line each.
 std::vector<std::string> source_summary(const Sources& sources);
+// True when every source has ended.
+bool all_done(const Sources& sources);
 
 }  // namespace percept::cat

@@ -29,13 +29,6 @@ cat::Sources start_sources(const team::TeamOptions& o, cat::FrameQueue& queue) {
   return sources;
 }
 
-bool all_done(const cat::Sources& sources) {
-  for (const auto& s : sources) {
-    if (!s->done) return false;
-  }
-  return true;
-}
-
 // Keeps each robot's latest frame and prints a view every interval until
 // the count, the duration, a signal, or every source ending.
 void show_views(const team::TeamOptions& o, cat::FrameQueue& queue, const cat::Sources& sources) {
@@ -44,7 +37,7 @@ void show_views(const team::TeamOptions& o, cat::FrameQueue& queue, const cat::S
   const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.duration_s));
   auto next_view = Clock::now() + interval;
   std::uint64_t views = 0;
-  while (!g_stop && !all_done(sources)) {
+  while (!g_stop && !cat::all_done(sources)) {
     const auto now = Clock::now();
     if (o.duration_s > 0 && now >= end) break;
     if (now >= next_view) {

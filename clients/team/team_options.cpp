@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "cat/cat_options.hpp"
 #include "cli/standard_options.hpp"
 #include "logging/logging.hpp"
 
@@ -63,17 +64,7 @@ std::string apply(const Raw& raw, TeamOptions& o) {
   if (f.ball_gate_cm < 0 || f.robot_gate_cm < 0 || f.robot_radius_cm < 0 || !(f.min_range_cm > 0)) {
     return "team.*_gate_cm and team.robot_radius_cm must not be negative, team.min_range_cm must be over 0";
   }
-  if (!raw.multicast.empty()) {
-    o.multicast = client::parse_endpoint(raw.multicast, client::kMulticastPort);
-    if (!o.multicast) return "--multicast expects GROUP:PORT, e.g. 239.255.80.67:5513";
-  }
-  for (const auto& h : raw.hosts) {
-    auto e = client::parse_endpoint(h, client::default_port(*wire));
-    if (!e) return "bad HOST[:PORT] '" + h + "'";
-    o.hosts.push_back(*e);
-  }
-  if (o.hosts.empty() && !o.multicast) o.hosts.push_back({"localhost", client::default_port(*wire)});
-  return "";
+  return cat::parse_servers(raw.hosts, raw.multicast, client::default_port(*wire), o.hosts, o.multicast);
 }
 
 }  // namespace
@@ -81,22 +72,10 @@ std::string apply(const Raw& raw, TeamOptions& o) {
 std::optional<int> parse_team_options(int argc, const char* const* argv, TeamOptions& out) {
   settings::Registry registry;
   register_settings(registry, out);
-  cli::StandardOptions standard;
-  po::options_description desc("Options");
-  cli::add_standard_options(desc, standard);
+  po::options_description desc;  // under the standard options' caption
   Raw raw;
   add_options(desc, raw, out);
-  po::positional_options_description positional;
-  positional.add("host", -1);
-  po::variables_map vm;
-  if (auto code = cli::parse(argc, argv, "percept-team", kSummary, desc, standard, registry, vm, &positional)) {
-    return code;
-  }
-  if (const auto error = apply(raw, out); !error.empty()) {
-    std::cerr << "percept-team: " << error << " (try --help)\n";
-    return 2;
-  }
-  return std::nullopt;
+  return cat::parse_program(argc, argv, "percept-team", kSummary, registry, desc, [&] { return apply(raw, out); });
 }
 
 }  // namespace percept::team
