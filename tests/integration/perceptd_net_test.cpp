@@ -4,6 +4,7 @@
 #include <sched.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <map>
@@ -336,25 +337,34 @@ TEST_F(PerceptdNet, AHeadCommandMovesTheHeadAndASecondControllerIsRefused) {
 
 // A client that never reads does not delay the others; its drops are counted
 // and it is cut off after net.stall_timeout_s.
-TEST(PerceptdNetSlowClient, AClientThatNeverReadsDelaysNoOne) {
-  Perceptd server({"--set net.stall_timeout_s=2", "--set net.queue_frames=4", "--set net.send_buffer_bytes=4096"});
-  std::vector<std::unique_ptr<TcpProbe>> stalled;
-  for (int i = 0; i < 5; ++i) stalled.push_back(std::make_unique<TcpProbe>("127.0.0.1", server.ports().text, 4096));
-  TcpProbe reader("127.0.0.1", server.ports().proto);
-  const double rss_before = server.rss_mb();
-  int frames = 0;
-  double worst_ms = 0;
-  const auto until = std::chrono::steady_clock::now() + 5s;
+// A reader's latencies from t_sent_us over `span`, sorted (ms).
+std::vector<double> read_for(TcpProbe& reader, std::chrono::milliseconds span) {
+  std::vector<double> ms;
+  const auto until = std::chrono::steady_clock::now() + span;
   while (std::chrono::steady_clock::now() < until) {
     const auto f = next_proto_frame(reader, 2s);
-    ASSERT_TRUE(f);
+    if (!f) break;
     const auto now = std::chrono::duration_cast<std::chrono::microseconds>(
                          std::chrono::steady_clock::now().time_since_epoch()).count();
-    worst_ms = std::max(worst_ms, static_cast<double>(now - f->t_sent_us()) / 1000.0);
-    ++frames;
+    ms.push_back(static_cast<double>(now - f->t_sent_us()) / 1000.0);
   }
-  EXPECT_GE(frames, frames_at_least(60, 5));  // the camera's own rate is not what this is about
-  EXPECT_LT(worst_ms, kSanitized ? 1000.0 : 100.0);
+  std::sort(ms.begin(), ms.end());
+  return ms;
+}
+
+TEST(PerceptdNetSlowClient, AClientThatNeverReadsDelaysNoOne) {
+  Perceptd server({"--set net.stall_timeout_s=2", "--set net.queue_frames=4", "--set net.send_buffer_bytes=4096"});
+  TcpProbe reader("127.0.0.1", server.ports().proto);
+  const std::vector<double> alone = read_for(reader, 2s);
+  const double rss_before = server.rss_mb();
+  std::vector<std::unique_ptr<TcpProbe>> stalled;
+  for (int i = 0; i < 5; ++i) stalled.push_back(std::make_unique<TcpProbe>("127.0.0.1", server.ports().text, 4096));
+  const std::vector<double> beside = read_for(reader, 4s);
+  ASSERT_GE(alone.size(), static_cast<std::size_t>(frames_at_least(30, 3)));
+  ASSERT_GE(beside.size(), static_cast<std::size_t>(frames_at_least(60, 5)));  // the camera's own rate is not the point
+  // The median latency stays what it was alone, within a millisecond's noise.
+  EXPECT_LT(beside[beside.size() / 2], alone[alone.size() / 2] + 1.0);
+  EXPECT_LT(beside.back(), kSanitized ? 1000.0 : 100.0);
   EXPECT_EQ(client_drops(server.ports().metrics, reader.local_port()), 0L) << "the reader lost frames to the stalled";
   // The stalled ones were cut off, and said so in the log.
   EXPECT_TRUE(server.process().wait_for([](const std::string& l) { return l.find("client_stalled") != std::string::npos; }, 5s));
