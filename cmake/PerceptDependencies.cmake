@@ -23,6 +23,13 @@ endif()
 add_library(percept_opencv INTERFACE)
 target_include_directories(percept_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(percept_opencv INTERFACE ${OpenCV_LIBS})
+# Under TSan, OpenCV without its thread pool: cmake/tsan_opencv_serial.cpp
+# says why. Its object goes on the link line of everything using OpenCV.
+if(PERCEPT_SANITIZE STREQUAL "thread")
+  add_library(percept_tsan_opencv_serial OBJECT ${CMAKE_CURRENT_LIST_DIR}/tsan_opencv_serial.cpp)
+  target_include_directories(percept_tsan_opencv_serial SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(percept_opencv INTERFACE $<TARGET_OBJECTS:percept_tsan_opencv_serial>)
+endif()
 
 # yaml-cpp 0.7 on Debian exports the target "yaml-cpp".
 if(NOT TARGET yaml-cpp AND TARGET yaml-cpp::yaml-cpp)

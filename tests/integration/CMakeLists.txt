@@ -79,7 +79,7 @@ if(TARGET percept-avrsim)
   target_link_libraries(perceptd_net_test PRIVATE percept_net_probe percept_frame_text percept_process
                         GTest::gtest_main percept_warnings)
   target_compile_definitions(perceptd_net_test PRIVATE PERCEPTD="$<TARGET_FILE:perceptd>"
-                             MODELS="${PROJECT_SOURCE_DIR}/models")
+                             MODELS="${PROJECT_SOURCE_DIR}/models" PERCEPT_SANITIZE="${PERCEPT_SANITIZE}")
   add_dependencies(perceptd_net_test perceptd percept-avrsim)
   gtest_discover_tests(perceptd_net_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 endif()

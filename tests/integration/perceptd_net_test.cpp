@@ -9,6 +9,7 @@
 #include <memory>
 #include <random>
 #include <regex>
+#include <string_view>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -24,6 +25,14 @@ using namespace std::chrono_literals;
 using testing::TcpProbe;
 using testing::UdpProbe;
 
+// Under TSan (PERCEPT_SANITIZE "thread") the renderer and the detector run
+// 30 times slower or more: perceptd renders small images and skips the detector
+// so that frames still come at 30 a second through every thread, and the
+// checks on detected objects are left to the normal and ASan builds.
+constexpr bool kLight = std::string_view(PERCEPT_SANITIZE) == "thread";
+constexpr const char* kLightSettings =
+    " --set capture.width_px=160 --set capture.height_px=120 --set vision.enabled=false";
+
 struct Ports {
   std::uint16_t proto = 0, text = 0, udp = 0;
 };
@@ -35,6 +44,7 @@ class Perceptd {
     std::string cmd = std::string("exec '") + PERCEPTD + "' --sim --set vision.models_dir='" + MODELS +
                       "' --set net.bind_address=127.0.0.1 --set net.proto_port=0 --set net.text_port=0"
                       " --set net.udp_port=0 --set log.status_interval_s=0.5 --set net.head_lease_s=1.5";
+    if (kLight) cmd += kLightSettings;
     for (const auto& e : extra) cmd += " " + e;
     process_ = std::make_unique<process::ChildProcess>(std::vector<std::string>{"/bin/sh", "-c", cmd + " 2>&1"});
     const auto listening = process_->wait_for([](const std::string& l) { return l.find(" listening ") != std::string::npos; }, 60s);
@@ -154,7 +164,7 @@ TEST_F(PerceptdNet, BothFormatsAndBothTransportsCarryTheSameFrames) {
     }
   }
   EXPECT_GE(compared, 20);
-  EXPECT_GE(with_objects, 5);
+  if (!kLight) EXPECT_GE(with_objects, 5);
 }
 
 TEST_F(PerceptdNet, AKindsFilterAndARateAreObeyed) {
@@ -179,7 +189,7 @@ TEST_F(PerceptdNet, AKindsFilterAndARateAreObeyed) {
       EXPECT_TRUE(o.kind() == v1::OBSTACLE || o.kind() == v1::TEAMMATE) << o.kind();
     }
   }
-  EXPECT_GT(objects, 0);
+  if (!kLight) EXPECT_GT(objects, 0);
 }
 
 TEST_F(PerceptdNet, PingsAreAnsweredWithTheServerClock) {
