@@ -26,12 +26,13 @@ using testing::TcpProbe;
 using testing::UdpProbe;
 
 // Under TSan (PERCEPT_SANITIZE "thread") the renderer and the detector run
-// 30 times slower or more: perceptd renders small images and skips the detector
-// so that frames still come at 30 a second through every thread, and the
+// 30 times slower or more: perceptd renders small plain images and skips the
+// detector so that frames still come at 30 a second through every thread, and the
 // checks on detected objects are left to the normal and ASan builds.
 constexpr bool kLight = std::string_view(PERCEPT_SANITIZE) == "thread";
 constexpr const char* kLightSettings =
-    " --set capture.width_px=160 --set capture.height_px=120 --set vision.enabled=false";
+    " --set capture.width_px=160 --set capture.height_px=120 --set vision.enabled=false"
+    " --set sim.render.noise=false --set sim.render.vignetting=false --set sim.render.motion_blur=false";
 
 struct Ports {
   std::uint16_t proto = 0, text = 0, udp = 0;
@@ -164,7 +165,9 @@ TEST_F(PerceptdNet, BothFormatsAndBothTransportsCarryTheSameFrames) {
     }
   }
   EXPECT_GE(compared, 20);
-  if (!kLight) EXPECT_GE(with_objects, 5);
+  if (!kLight) {
+    EXPECT_GE(with_objects, 5);
+  }
 }
 
 TEST_F(PerceptdNet, AKindsFilterAndARateAreObeyed) {
@@ -189,7 +192,9 @@ TEST_F(PerceptdNet, AKindsFilterAndARateAreObeyed) {
       EXPECT_TRUE(o.kind() == v1::OBSTACLE || o.kind() == v1::TEAMMATE) << o.kind();
     }
   }
-  if (!kLight) EXPECT_GT(objects, 0);
+  if (!kLight) {
+    EXPECT_GT(objects, 0);
+  }
 }
 
 TEST_F(PerceptdNet, PingsAreAnsweredWithTheServerClock) {

@@ -58,3 +58,13 @@ gtest_discover_tests(percept_client_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOU
 add_test(NAME VisionWithoutAvx2
   COMMAND percept_unit_tests --gtest_filter=CpuFeatures.*:ColourPlanes.*:FrameChannels.*:IntegralImage.*:HaarFeature.*:Cascade.*:CompiledCascade.*:SupportRows.*:SvmStage.*:Detector.*:EdgeRegions.*:Posts.*:Refine*)
 set_tests_properties(VisionWithoutAvx2 PROPERTIES ENVIRONMENT PERCEPT_NO_AVX2=1)
+
+# TSan builds only: the unit tests of what two threads share (the camera to
+# pipeline hand-over, the link's report history) in a small executable, so
+# CI can check them without building all of percept_unit_tests under TSan
+# (scripts/test --targets; .ci/run).
+if(PERCEPT_SANITIZE STREQUAL "thread")
+  add_executable(percept_thread_tests pipeline_test.cpp sensor_history_test.cpp)
+  target_link_libraries(percept_thread_tests PRIVATE percept_pipeline percept_link GTest::gtest_main percept_warnings)
+  gtest_discover_tests(percept_thread_tests TEST_PREFIX "Threads." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
+endif()
