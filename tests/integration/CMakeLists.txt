@@ -88,6 +88,6 @@ endif()
 if(TARGET percept-avrsim)
   add_test(NAME ClientsAgainstPerceptd COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/clients_perceptd_test.sh"
     "$<TARGET_FILE:perceptd>" "$<TARGET_FILE:percept-cat>" "${PROJECT_BINARY_DIR}/clients/python/percept_client.py"
-    "${PROJECT_SOURCE_DIR}/models" 25510 "${PERCEPT_PYTHON3}")
+    "${PROJECT_SOURCE_DIR}/models" 25510 "${PERCEPT_PYTHON3}" "${PERCEPT_SANITIZE}")
   set_tests_properties(ClientsAgainstPerceptd PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
 endif()

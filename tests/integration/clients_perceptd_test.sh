@@ -3,7 +3,10 @@
 # the Protobuf and text wires and over UDP, with a kinds filter, and the
 # Python client, each get the frames they asked for; percept-cat's summary
 # counts them and its latency from t_sent_us is small on loopback.
-# Usage: clients_perceptd_test.sh PERCEPTD PERCEPT_CAT PERCEPT_CLIENT_PY MODELS_DIR [PORT_BASE [PYTHON3]]
+# Usage: clients_perceptd_test.sh PERCEPTD PERCEPT_CAT PERCEPT_CLIENT_PY MODELS_DIR [PORT_BASE [PYTHON3 [SANITIZER]]]
+# Under TSan (SANITIZER "thread") rendering and detection are 30 times slower
+# or more: perceptd renders small plain images without the detector, so that
+# frames still come at 30 a second.
 set -eu
 perceptd="$1"
 cat="$2"
@@ -11,12 +14,15 @@ python_client="$3"
 models="$4"
 base="${5:-25510}"
 python="${6:-python3}"  # one with python3-protobuf
+light=""
+[ "${7:-}" = thread ] && light="--set capture.width_px=160 --set capture.height_px=120 --set vision.enabled=false
+  --set sim.render.noise=false --set sim.render.vignetting=false --set sim.render.motion_blur=false"
 proto_port=$base
 text_port=$((base + 1))
 udp_port=$((base + 2))
 tmp=$(mktemp -d)
 "$perceptd" --sim --duration 20 --set vision.models_dir="$models" --set net.proto_port=$proto_port \
-  --set net.text_port=$text_port --set net.udp_port=$udp_port 2> "$tmp/log" &
+  --set net.text_port=$text_port --set net.udp_port=$udp_port $light 2> "$tmp/log" &
 pid=$!
 trap 'kill "$pid" 2>/dev/null || true; rm -rf "$tmp"' EXIT
 for i in $(seq 200); do grep -q " ready " "$tmp/log" && break; sleep 0.05; done

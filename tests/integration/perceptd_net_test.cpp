@@ -332,7 +332,9 @@ TEST(PerceptdNetSlowClient, AClientThatNeverReadsDelaysNoOne) {
     last = f->frame_number();
   }
   EXPECT_GE(frames, 100);
-  EXPECT_LE(gaps, 3);
+  // Under TSan on a busy machine the camera itself loses slots; the delay
+  // to the reader is still bounded below.
+  EXPECT_LE(gaps, kLight ? 12 : 3);
   EXPECT_LT(worst_ms, 100.0);
   // The stalled ones were cut off, and said so in the log.
   EXPECT_TRUE(server.process().wait_for([](const std::string& l) { return l.find("client_stalled") != std::string::npos; }, 5s));
