@@ -78,13 +78,8 @@ if(TARGET percept-avrsim)
   add_executable(perceptd_net_test perceptd_net_test.cpp)
   target_link_libraries(perceptd_net_test PRIVATE percept_net_probe percept_client percept_frame_text percept_process
                         GTest::gtest_main percept_warnings)
-  if(PERCEPT_SANITIZE)
-    set(sanitized true)
-  else()
-    set(sanitized false)
-  endif()
   target_compile_definitions(perceptd_net_test PRIVATE PERCEPTD="$<TARGET_FILE:perceptd>"
-                             MODELS="${PROJECT_SOURCE_DIR}/models" PERCEPT_SANITIZED=${sanitized})
+                             MODELS="${PROJECT_SOURCE_DIR}/models" PERCEPT_SANITIZE="${PERCEPT_SANITIZE}")
   add_dependencies(perceptd_net_test perceptd percept-avrsim)
   gtest_discover_tests(perceptd_net_test DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 endif()
@@ -96,7 +91,7 @@ if(TARGET percept-avrsim)
   set_tests_properties(PerceptdStopsCleanlyOnCtrlC PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
   add_test(NAME ClientsAgainstPerceptd COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/clients_perceptd_test.sh"
     "$<TARGET_FILE:perceptd>" "$<TARGET_FILE:percept-cat>" "${PROJECT_BINARY_DIR}/clients/python/percept_client.py"
-    "${PROJECT_SOURCE_DIR}/models" 25510 "${PERCEPT_PYTHON3}")
+    "${PROJECT_SOURCE_DIR}/models" 25510 "${PERCEPT_PYTHON3}" "${PERCEPT_SANITIZE}")
   set_tests_properties(ClientsAgainstPerceptd PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
 endif()
 

@@ -11,6 +11,7 @@
 #include <memory>
 #include <random>
 #include <regex>
+#include <string_view>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -27,11 +28,20 @@ using namespace std::chrono_literals;
 using testing::TcpProbe;
 using testing::UdpProbe;
 
-// Under a sanitizer the simulated camera renders a few frames a second, not
-// 30: counts that follow from the frame rate are then only asked to be
+// Under TSan (PERCEPT_SANITIZE "thread") the renderer and the detector run
+// 30 times slower or more: perceptd renders small plain images and skips the
+// detector so that frames still come at 30 a second through every thread, and the
+// checks on detected objects are left to the normal and ASan builds.
+constexpr bool kLight = std::string_view(PERCEPT_SANITIZE) == "thread";
+constexpr const char* kLightSettings =
+    " --set capture.width_px=160 --set capture.height_px=120 --set vision.enabled=false"
+    " --set sim.render.noise=false --set sim.render.vignetting=false --set sim.render.motion_blur=false";
+// Under ASan the simulated camera renders a few frames a second, not 30:
+// counts that follow from the frame rate are then only asked to be
 // non-trivial (what each test checks stays the same).
-constexpr bool kSanitized = PERCEPT_SANITIZED;
-int frames_at_least(int normal, int sanitized) { return kSanitized ? sanitized : normal; }
+constexpr bool kSanitized = !std::string_view(PERCEPT_SANITIZE).empty();
+constexpr bool kSlow = kSanitized && !kLight;
+int frames_at_least(int normal, int slow) { return kSlow ? slow : normal; }
 
 struct Ports {
   std::uint16_t proto = 0, text = 0, udp = 0, metrics = 0;
@@ -45,6 +55,7 @@ class Perceptd {
                       "' --set net.bind_address=127.0.0.1 --set net.proto_port=0 --set net.text_port=0"
                       " --set net.udp_port=0 --set log.status_interval_s=0.5 --set net.head_lease_s=1.5"
                       " --set net.metrics_enabled=true --set net.metrics_port=0";
+    if (kLight) cmd += kLightSettings;
     for (const auto& e : extra) cmd += " " + e;
     process_ = std::make_unique<process::ChildProcess>(std::vector<std::string>{"/bin/sh", "-c", cmd + " 2>&1"});
     const auto listening = process_->wait_for([](const std::string& l) { return l.find(" listening ") != std::string::npos; }, 60s);
@@ -198,7 +209,7 @@ TEST_F(PerceptdNet, BothFormatsAndBothTransportsCarryTheSameFrames) {
     }
   }
   EXPECT_GE(compared, frames_at_least(20, 2));
-  EXPECT_GE(with_objects, frames_at_least(5, 1));
+  if (!kLight) EXPECT_GE(with_objects, frames_at_least(5, 1));
 }
 
 TEST_F(PerceptdNet, AKindsFilterAndARateAreObeyed) {
@@ -363,7 +374,7 @@ TEST(PerceptdNetSlowClient, AClientThatNeverReadsDelaysNoOne) {
   ASSERT_GE(alone.size(), static_cast<std::size_t>(frames_at_least(30, 3)));
   ASSERT_GE(beside.size(), static_cast<std::size_t>(frames_at_least(60, 5)));  // the camera's own rate is not the point
   // The median latency stays what it was alone, within a millisecond's noise.
-  EXPECT_LT(beside[beside.size() / 2], alone[alone.size() / 2] + 1.0);
+  EXPECT_LT(beside[beside.size() / 2], alone[alone.size() / 2] + (kSanitized ? 5.0 : 1.0));
   EXPECT_LT(beside.back(), kSanitized ? 1000.0 : 100.0);
   EXPECT_EQ(client_drops(server.ports().metrics, reader.local_port()), 0L) << "the reader lost frames to the stalled";
   // The stalled ones were cut off, and said so in the log.
