@@ -224,6 +224,8 @@ net:
   queue_frames: 16
   # kernel send buffer per TCP client (SO_SNDBUF); small keeps frames in our counted queue, not the kernel's; 0: the system's [non-negative integer, default 65536]
   send_buffer_bytes: 65536
+  # threads that send each frame to the TCP clients (the caller and helpers); 1: all on the network thread [non-negative integer, default 2]
+  fanout_threads: 2
   # a client whose writes make no progress this long is disconnected [number, default 5]
   stall_timeout_s: 5
   # largest Protobuf command accepted [non-negative integer, default 4096]

@@ -96,8 +96,10 @@ if(TARGET percept-avrsim)
 endif()
 
 # Two robots on one machine: two perceptd --sim on their own scenarios and
-# percept-team merging their views of the ball.
-if(TARGET percept-avrsim)
+# percept-team merging their views of the ball. Not under a sanitizer: it
+# needs the detector at speed in two perceptd at once (2 frames a second
+# each under ASan); percept-team's merging is unit-tested there.
+if(TARGET percept-avrsim AND NOT PERCEPT_SANITIZE)
   add_test(NAME TeamViewOfTwoPerceptd COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/team_perceptd_test.sh"
     "$<TARGET_FILE:perceptd>" "$<TARGET_FILE:percept-team>" "$<TARGET_FILE:percept-cat>"
     "${PROJECT_SOURCE_DIR}/models" "${PROJECT_SOURCE_DIR}/sim/scenarios" "${PERCEPT_PYTHON3}")

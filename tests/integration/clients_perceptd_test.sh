@@ -4,9 +4,9 @@
 # Python client, each get the frames they asked for; percept-cat's summary
 # counts them and its latency from t_sent_us is small on loopback.
 # Usage: clients_perceptd_test.sh PERCEPTD PERCEPT_CAT PERCEPT_CLIENT_PY MODELS_DIR [PORT_BASE [PYTHON3 [SANITIZER]]]
-# Under TSan (SANITIZER "thread") rendering and detection are 30 times slower
-# or more: perceptd renders small plain images without the detector, so that
-# frames still come at 30 a second.
+# Under a sanitizer (SANITIZER "thread" or "address") rendering and detection
+# are 10 to 100 times slower: perceptd renders small plain images without the
+# detector, so that frames still come at 30 a second.
 set -eu
 perceptd="$1"
 cat="$2"
@@ -15,7 +15,7 @@ models="$4"
 base="${5:-25510}"
 python="${6:-python3}"  # one with python3-protobuf
 light=""
-[ "${7:-}" = thread ] && light="--set capture.width_px=160 --set capture.height_px=120 --set vision.enabled=false
+[ -n "${7:-}" ] && light="--set capture.width_px=160 --set capture.height_px=120 --set vision.enabled=false
   --set sim.render.noise=false --set sim.render.vignetting=false --set sim.render.motion_blur=false"
 proto_port=$base
 text_port=$((base + 1))

@@ -28,20 +28,19 @@ using namespace std::chrono_literals;
 using testing::TcpProbe;
 using testing::UdpProbe;
 
-// Under TSan (PERCEPT_SANITIZE "thread") the renderer and the detector run
-// 30 times slower or more: perceptd renders small plain images and skips the
-// detector so that frames still come at 30 a second through every thread, and the
-// checks on detected objects are left to the normal and ASan builds.
-constexpr bool kLight = std::string_view(PERCEPT_SANITIZE) == "thread";
+// Under a sanitizer the renderer and the detector run 10 (ASan) to 100
+// (TSan) times slower: perceptd renders small plain images and skips the
+// detector so that frames still come at 30 a second through every thread, and
+// the checks on detected objects are left to the normal build.
+constexpr bool kLight = !std::string_view(PERCEPT_SANITIZE).empty();
 constexpr const char* kLightSettings =
     " --set capture.width_px=160 --set capture.height_px=120 --set vision.enabled=false"
     " --set sim.render.noise=false --set sim.render.vignetting=false --set sim.render.motion_blur=false";
-// Under ASan the simulated camera renders a few frames a second, not 30:
-// counts that follow from the frame rate are then only asked to be
-// non-trivial (what each test checks stays the same).
-constexpr bool kSanitized = !std::string_view(PERCEPT_SANITIZE).empty();
-constexpr bool kSlow = kSanitized && !kLight;
-int frames_at_least(int normal, int slow) { return kSlow ? slow : normal; }
+// A busy machine's sanitized perceptd loses more camera slots: counts that
+// follow from the frame rate are then asked to be non-trivial only (what
+// each test checks stays the same).
+constexpr bool kSanitized = kLight;
+int frames_at_least(int normal, int sanitized) { return kSanitized ? sanitized : normal; }
 
 struct Ports {
   std::uint16_t proto = 0, text = 0, udp = 0, metrics = 0;
@@ -209,7 +208,9 @@ TEST_F(PerceptdNet, BothFormatsAndBothTransportsCarryTheSameFrames) {
     }
   }
   EXPECT_GE(compared, frames_at_least(20, 2));
-  if (!kLight) EXPECT_GE(with_objects, frames_at_least(5, 1));
+  if (!kLight) {
+    EXPECT_GE(with_objects, frames_at_least(5, 1));
+  }
 }
 
 TEST_F(PerceptdNet, AKindsFilterAndARateAreObeyed) {
@@ -234,7 +235,9 @@ TEST_F(PerceptdNet, AKindsFilterAndARateAreObeyed) {
       EXPECT_TRUE(o.kind() == v1::OBSTACLE || o.kind() == v1::TEAMMATE) << o.kind();
     }
   }
-  if (!kSanitized) EXPECT_GT(objects, 0);
+  if (!kSanitized) {
+    EXPECT_GT(objects, 0);
+  }
 }
 
 TEST_F(PerceptdNet, PingsAreAnsweredWithTheServerClock) {
