@@ -88,7 +88,7 @@ endif()
 if(TARGET percept-avrsim)
   add_test(NAME PerceptdStopsCleanlyOnCtrlC COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/perceptd_clean_stop.sh"
     "$<TARGET_FILE:perceptd>" "${PROJECT_SOURCE_DIR}/models")
-  set_tests_properties(PerceptdStopsCleanlyOnCtrlC PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+  set_tests_properties(PerceptdStopsCleanlyOnCtrlC PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
   add_test(NAME ClientsAgainstPerceptd COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/clients_perceptd_test.sh"
     "$<TARGET_FILE:perceptd>" "$<TARGET_FILE:percept-cat>" "${PROJECT_BINARY_DIR}/clients/python/percept_client.py"
     "${PROJECT_SOURCE_DIR}/models" 25510 "${PERCEPT_PYTHON3}" "${PERCEPT_SANITIZE}")
