@@ -61,7 +61,7 @@ class Exchange : public std::enable_shared_from_this<Exchange> {
 
 }  // namespace
 
-MetricsHttp::MetricsHttp(asio::io_context& io, Render render) : io_(io), render_(std::move(render)), acceptor_(io) {}
+MetricsHttp::MetricsHttp(asio::io_context& io, Render render) : render_(std::move(render)), acceptor_(io) {}
 
 void MetricsHttp::start(const asio::ip::address& bind, std::uint16_t port) {
   const tcp::endpoint at(bind, port);

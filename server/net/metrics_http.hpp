@@ -25,7 +25,6 @@ class MetricsHttp {
 
  private:
   void accept();
-  boost::asio::io_context& io_;
   Render render_;
   boost::asio::ip::tcp::acceptor acceptor_;
   std::uint16_t port_ = 0;
