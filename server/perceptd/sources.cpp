@@ -40,6 +40,15 @@ Sources::~Sources() {
   sim_robot_.reset();
 }
 
+namespace {
+
+// The head pose that a report's servo pulses stand for.
+pipeline::HeadPoseDeg head_of(const link::FirmwareSettings& fw, double pan_pulse_us, double tilt_pulse_us) {
+  return {fw.pulse_to_deg(pan_pulse_us), fw.pulse_to_deg(tilt_pulse_us)};
+}
+
+}  // namespace
+
 void Sources::fill(pipeline::FrameContext& c) const {
   c.field_pose = c.camera.field_pose;
   if (config_.pose_fixed) c.field_pose = capture::FieldPose{config_.pose_x_cm, config_.pose_y_cm, config_.pose_heading_deg};
@@ -49,8 +58,7 @@ void Sources::fill(pipeline::FrameContext& c) const {
   }
   const auto s = history_.at(c.camera.t_capture_us);
   if (!s) return;
-  const auto& fw = link_config_.firmware;
-  c.head = pipeline::HeadPoseDeg{fw.pulse_to_deg(s->pan_pulse_us), fw.pulse_to_deg(s->tilt_pulse_us)};
+  c.head = head_of(link_config_.firmware, s->pan_pulse_us, s->tilt_pulse_us);
   std::array<pipeline::IrRangeAt, 5> ir{};
   for (std::size_t i = 0; i < ir.size(); ++i) ir[i] = {s->ir[i].range_cm, s->ir[i].valid};
   c.ir = ir;
@@ -63,8 +71,7 @@ std::optional<pipeline::HeadPoseDeg> Sources::head_now() const {
   }
   const auto s = firmware_->latest();
   if (!s) return std::nullopt;
-  const auto& fw = link_config_.firmware;
-  return pipeline::HeadPoseDeg{fw.pulse_to_deg(s->pan_pulse_us), fw.pulse_to_deg(s->tilt_pulse_us)};
+  return head_of(link_config_.firmware, s->pan_pulse_us, s->tilt_pulse_us);
 }
 
 std::string_view Sources::move_head(double pan_deg, double tilt_deg) {

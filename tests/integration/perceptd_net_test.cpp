@@ -39,8 +39,7 @@ constexpr const char* kLightSettings =
 // A busy machine's sanitized perceptd loses more camera slots: counts that
 // follow from the frame rate are then asked to be non-trivial only (what
 // each test checks stays the same).
-constexpr bool kSanitized = kLight;
-int frames_at_least(int normal, int sanitized) { return kSanitized ? sanitized : normal; }
+int frames_at_least(int normal, int sanitized) { return kLight ? sanitized : normal; }
 
 struct Ports {
   std::uint16_t proto = 0, text = 0, udp = 0, metrics = 0;
@@ -235,7 +234,7 @@ TEST_F(PerceptdNet, AKindsFilterAndARateAreObeyed) {
       EXPECT_TRUE(o.kind() == v1::OBSTACLE || o.kind() == v1::TEAMMATE) << o.kind();
     }
   }
-  if (!kSanitized) {
+  if (!kLight) {
     EXPECT_GT(objects, 0);
   }
 }
@@ -377,8 +376,8 @@ TEST(PerceptdNetSlowClient, AClientThatNeverReadsDelaysNoOne) {
   ASSERT_GE(alone.size(), static_cast<std::size_t>(frames_at_least(30, 3)));
   ASSERT_GE(beside.size(), static_cast<std::size_t>(frames_at_least(60, 5)));  // the camera's own rate is not the point
   // The median latency stays what it was alone, within a millisecond's noise.
-  EXPECT_LT(beside[beside.size() / 2], alone[alone.size() / 2] + (kSanitized ? 5.0 : 1.0));
-  EXPECT_LT(beside.back(), kSanitized ? 1000.0 : 100.0);
+  EXPECT_LT(beside[beside.size() / 2], alone[alone.size() / 2] + (kLight ? 5.0 : 1.0));
+  EXPECT_LT(beside.back(), kLight ? 1000.0 : 100.0);
   EXPECT_EQ(client_drops(server.ports().metrics, reader.local_port()), 0L) << "the reader lost frames to the stalled";
   // The stalled ones were cut off, and said so in the log.
   EXPECT_TRUE(server.process().wait_for([](const std::string& l) { return l.find("client_stalled") != std::string::npos; }, 5s));
