@@ -138,9 +138,7 @@ void Server::session_closed(std::uint64_t id, std::string_view reason) {
   } else {
     spdlog::debug("net client_closed id={} peer={} reason={}", id, f.peer, reason);
   }
-  // The session may be in its own handler: let it go after this turn.
-  asio::post(io_, [keep = it->second] {});
-  sessions_.erase(it);
+  sessions_.erase(it);  // Session::close tells us in a handler of its own, never inside the session's
   clients_ = sessions_.size();
 }
 
