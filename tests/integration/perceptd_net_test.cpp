@@ -10,7 +10,6 @@
 #include <map>
 #include <memory>
 #include <random>
-#include <regex>
 #include <string_view>
 #include <thread>
 
@@ -46,6 +45,14 @@ struct Ports {
 };
 
 // perceptd on free ports; its log (stderr) comes through the child's stdout.
+// The port number after `key` in one of perceptd's log lines (not std::regex:
+// GCC 12 warns in its headers under the sanitizers, and CI builds with -Werror).
+std::uint16_t port_after(const std::string& line, const std::string& key) {
+  const std::size_t at = line.find(key);
+  if (at == std::string::npos) throw std::runtime_error("no " + key + " in: " + line);
+  return static_cast<std::uint16_t>(std::stoi(line.substr(at + key.size())));
+}
+
 class Perceptd {
  public:
   explicit Perceptd(const std::vector<std::string>& extra = {}) {
@@ -58,14 +65,11 @@ class Perceptd {
     process_ = std::make_unique<process::ChildProcess>(std::vector<std::string>{"/bin/sh", "-c", cmd + " 2>&1"});
     const auto listening = process_->wait_for([](const std::string& l) { return l.find(" listening ") != std::string::npos; }, 60s);
     if (!listening) throw std::runtime_error("perceptd did not start listening");
-    std::smatch m;
-    const std::regex re("proto_port=(\\d+) text_port=(\\d+) udp_port=(\\d+)");
-    if (!std::regex_search(*listening, m, re)) throw std::runtime_error("no ports in: " + *listening);
-    ports_ = {static_cast<std::uint16_t>(std::stoi(m[1])), static_cast<std::uint16_t>(std::stoi(m[2])),
-              static_cast<std::uint16_t>(std::stoi(m[3]))};
+    ports_ = {port_after(*listening, "proto_port="), port_after(*listening, "text_port="),
+              port_after(*listening, "udp_port=")};
     const auto metrics = process_->wait_for([](const std::string& l) { return l.find(" metrics_port=") != std::string::npos; }, 60s);
-    if (!metrics || !std::regex_search(*metrics, m, std::regex("metrics_port=(\\d+)"))) throw std::runtime_error("no metrics port");
-    ports_.metrics = static_cast<std::uint16_t>(std::stoi(m[1]));
+    if (!metrics) throw std::runtime_error("no metrics port");
+    ports_.metrics = port_after(*metrics, "metrics_port=");
     if (!process_->wait_for([](const std::string& l) { return l.find(" ready ") != std::string::npos; }, 60s)) {
       throw std::runtime_error("perceptd not ready");
     }
@@ -148,10 +152,15 @@ std::string http_get(std::uint16_t port, const std::string& path) {
 // metrics; nullopt when it has no such client.
 std::optional<long> client_drops(std::uint16_t metrics_port, std::uint16_t port) {
   const std::string m = http_get(metrics_port, "/metrics");
-  const std::regex re("percept_client_drops_total\\{[^}]*peer=\"127\\.0\\.0\\.1:" + std::to_string(port) + "\"\\} (\\d+)");
-  std::smatch hit;
-  if (!std::regex_search(m, hit, re)) return std::nullopt;
-  return std::stol(hit[1]);
+  const std::string peer = "peer=\"127.0.0.1:" + std::to_string(port) + "\"} ";
+  for (std::size_t at = m.find("percept_client_drops_total{"); at != std::string::npos;
+       at = m.find("percept_client_drops_total{", at + 1)) {
+    const std::size_t end = m.find('\n', at);
+    const std::string line = m.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    const std::size_t p = line.find(peer);
+    if (p != std::string::npos) return std::stol(line.substr(p + peer.size()));
+  }
+  return std::nullopt;
 }
 
 // Text with no command: a hello, then frames.
