@@ -2,7 +2,7 @@
 # Debian 12 packages that scripts/bootstrap installs.
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS system program_options)
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs objdetect ml videoio)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs objdetect ml videoio calib3d)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Protobuf 3.21 REQUIRED)
 find_package(yaml-cpp REQUIRED)

@@ -4,6 +4,11 @@ add_library(percept_eval_scoring STATIC detection_eval.cpp explain.cpp)
 target_include_directories(percept_eval_scoring PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(percept_eval_scoring PUBLIC percept_detector percept_dataset PRIVATE percept_warnings)
 
-add_executable(percept-eval main.cpp colour_eval.cpp)
-target_link_libraries(percept-eval PRIVATE percept_eval_scoring percept_detector percept_colour percept_dataset percept_camera percept_cli percept_warnings)
+add_library(percept_eval_calibration STATIC calibration_eval.cpp)
+target_include_directories(percept_eval_calibration PUBLIC ${PROJECT_SOURCE_DIR}/server)
+target_link_libraries(percept_eval_calibration PUBLIC percept_calibration PRIVATE percept_warnings)
+
+add_executable(percept-eval main.cpp colour_eval.cpp calibration_command.cpp)
+target_link_libraries(percept-eval PRIVATE percept_eval_scoring percept_detector percept_colour percept_dataset percept_camera percept_cli
+                      percept_eval_calibration percept_calibration_detected percept_vision_stage percept_warnings)
 install(TARGETS percept-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

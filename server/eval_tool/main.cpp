@@ -1,3 +1,4 @@
+// percept-eval calibration: seed 000's Tables 1-3 (calibration_command.cpp).
 // percept-eval colour: the colour baseline's kernel comparison (colour_eval.hpp).
 // percept-eval detection: how well a model folder finds the objects of a
 // labelled dataset, per model and per illumination level: recall, the
@@ -24,6 +25,7 @@
 #include "camera/head_geometry.hpp"
 #include "cli/standard_options.hpp"
 #include "settings/list.hpp"
+#include "eval_tool/calibration_command.hpp"
 #include "eval_tool/colour_eval.hpp"
 #include "eval_tool/detection_eval.hpp"
 #include "eval_tool/explain.hpp"
@@ -113,6 +115,7 @@ void print_details(const std::map<Row, eval::Tally>& tally) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "calibration") return eval::calibration_main(argc - 1, argv + 1);
   settings::Registry registry;
   vision::DetectSettings detect_settings;  // as perceptd's
   camera::Intrinsics intrinsics;

@@ -192,6 +192,15 @@ vision:
   prior_tolerance: 0
   # report only detections at least this sure (0..1; the SVM stage's own threshold is 0.5, so up to 0.5 nothing changes): fewer false alarms, fewer objects found (percept-eval --confidences shows both) [number, default 0]
   min_confidence: 0
+calibration:
+  # turn each seen object's pixels into bearing and range (the calibrate stage) [boolean, default true]
+  enabled: true
+  # hybrid: the head's geometric model plus the learned correction of its error (the most accurate, docs/calibration.md); svr: the paper's two regression SVMs; geometric: the head model alone (hybrid|svr|geometric) [string, default hybrid]
+  method: hybrid
+  # calibration model folder inside vision.models_dir (percept-train calibration writes it); objects of other classes than it was trained on get the geometric place [string, default calibration]
+  model: calibration
+  # svr: add the mean angle error of the training's cross-validation (seed 000, section 5.1) [boolean, default false]
+  bias_correction: false
 net:
   # serve frames to clients (TCP, UDP, multicast, metrics) [boolean, default true]
   enabled: true

@@ -4,6 +4,8 @@
 //   percept-train detector --dataset DIR --class robot --set train.voc_names=teammate,opponent --out DIR
 //   percept-train cascade  ...   (the boosted stages only)
 //   percept-train svm      ...   (the SVM stage and team classifier again, on the cascade already in --out)
+//   percept-train calibration --placements CSV --out DIR   (calibration_command.cpp)
+//   percept-train camera --images DIR --board 9x6           (camera_command.cpp)
 // Writes DIR/cascade.xml (OpenCV's format: cv::CascadeClassifier loads it),
 // DIR/svm.yml.gz (the SVM last stage, trained on the cascade's false alarms
 // in the training images), DIR/team.yml.gz (when the objects carry two or more
@@ -26,6 +28,7 @@
 
 #include "cli/standard_options.hpp"
 #include "settings/list.hpp"
+#include "train_tool/calibration_command.hpp"
 #include "train_tool/training_set.hpp"
 #include "version/version.hpp"
 #include "vision/dataset/voc.hpp"
@@ -208,6 +211,8 @@ void train_team(const train::TrainingSet& set, const TrainSettings& s, const std
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "calibration") return train::calibration_main(argc - 1, argv + 1);
+  if (argc > 1 && std::string(argv[1]) == "camera") return train::camera_main(argc - 1, argv + 1);
   TrainSettings ts;
   settings::Registry registry;
   ts.register_all(registry);
@@ -225,7 +230,8 @@ int main(int argc, char** argv) {
   po::variables_map vm;
   if (auto code = cli::parse(argc, argv, "percept-train",
                              "Trains detector models from a PASCAL VOC dataset.\n"
-                             "Usage: percept-train detector|cascade|svm|team --dataset DIR --class NAME --out DIR",
+                             "Usage: percept-train detector|cascade|svm|team --dataset DIR --class NAME --out DIR\n"
+                             "       percept-train calibration --help; percept-train camera --help",
                              desc, standard, registry, vm, &pos)) {
     return *code;
   }

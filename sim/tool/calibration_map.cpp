@@ -2,9 +2,11 @@
 // section 5, Fig. 11-12). Objects at the crossings of radii and parallel
 // lines drawn on the floor in front of the robot, for each head tilt; the
 // training map is a fine grid, the evaluation map the paper's angles
-// (-16.5, -8, 0, 8, 16.5 degrees) at 25..55 cm. Only what the camera sees
-// whole at a tilt is kept. Writes calibration.csv and evaluation.csv (and
-// the images with --images).
+// (-16.5, -8, 0, 8, 16.5 degrees) at 25..55 cm, and the distance map the
+// same angles at 20..150 cm. Only what the camera sees whole at a tilt is
+// kept. Writes calibration.csv, evaluation.csv and distance.csv in the
+// placements format of server/calibration/placement.hpp (and the images
+// with --images).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -34,7 +36,7 @@ int write_map(const SimSettings& s, const CommandOptions& o, const std::string& 
   const fs::path root(o.out);
   if (o.images) fs::create_directories(root / name);
   std::ofstream csv(root / (name + ".csv"));
-  csv << "tilt_deg,angle_deg,dist_cm,centroid_x_px,centroid_y_px,box_x_px,box_y_px,box_w_px,box_h_px,"
+  csv << "tilt_deg,pan_deg,angle_deg,dist_cm,centroid_x_px,centroid_y_px,box_x_px,box_y_px,box_w_px,box_h_px,"
          "visible_fraction,image\n";
   const Renderer renderer = s.renderer();
   RenderOptions opt = s.render;
@@ -68,7 +70,7 @@ int write_map(const SimSettings& s, const CommandOptions& o, const std::string& 
           cv::imwrite((root / image).string(), f.image);
         }
         char text[256];
-        std::snprintf(text, sizeof text, "%.0f,%.2f,%.2f,%.3f,%.3f,%d,%d,%d,%d,%.4f,%s\n", tilt, g.angle_deg, g.dist_cm,
+        std::snprintf(text, sizeof text, "%.0f,0,%.2f,%.2f,%.3f,%.3f,%d,%d,%d,%d,%.4f,%s\n", tilt, g.angle_deg, g.dist_cm,
                       ball->centroid.x, ball->centroid.y, ball->box.x, ball->box.y, ball->box.width, ball->box.height,
                       ball->visible_fraction, image);
         line = text;
@@ -91,14 +93,18 @@ int write_map(const SimSettings& s, const CommandOptions& o, const std::string& 
 int run_calibration_map(const SimSettings& s, const CommandOptions& o) {
   fs::create_directories(o.out);
   std::vector<GridPoint> training, evaluation;
+  std::vector<GridPoint> distance;
   for (double a = -24; a <= 24.001; a += 3) {
     for (double d = 15; d <= 70.001; d += 2.5) training.push_back({a, d});
+    for (double d = 75; d <= 150.001; d += 5) training.push_back({a, d});
   }
   for (double a : {-16.5, -8.0, 0.0, 8.0, 16.5}) {
     for (double d = 25; d <= 55.001; d += 5) evaluation.push_back({a, d});
+    for (double d = 20; d <= 150.001; d += 10) distance.push_back({a, d});
   }
   write_map(s, o, "calibration", training);
   write_map(s, o, "evaluation", evaluation);
+  write_map(s, o, "distance", distance);
   return 0;
 }
 

@@ -13,6 +13,7 @@
 #include "link_protocol.h"
 #include "support/random_frame.hpp"
 #include "support/small_models.hpp"
+#include "calibration/model.hpp"
 #include "vision/haar/cascade_xml.hpp"
 
 namespace fs = std::filesystem;
@@ -33,6 +34,33 @@ static void model_seeds(const fs::path& dir) {
   seed(3, "colour.yml", [](const std::string& p) { small_colour_classifier().save(p); });
 }
 
+// calibration_files_fuzz's seeds: placements CSVs (byte 0) and a model
+// trained on a few of them (byte 1), as text.
+static void calibration_seeds(const fs::path& dir) {
+  using namespace percept::calibration;
+  const std::string csv =
+      "tilt_deg,pan_deg,angle_deg,dist_cm,centroid_x_px,centroid_y_px,box_x_px,box_y_px,box_w_px,box_h_px,image\n"
+      "35,0,-8.00,40.00,402.1,300.5,390,288,24,25,evaluation/a.png\n"
+      "35,0,0.00,45.00,319.6,280.2,309,270,21,21,\n";
+  put(dir, 0, std::string(1, '\0') + csv);
+  Samples angle, dist, hybrid;
+  for (int i = 0; i < 12; ++i) {
+    const double x = 100 + 30 * i, h = 10 + i;
+    angle.x.push_back({x, 200 + 5.0 * i, 35});
+    angle.y.push_back(20 - x / 16);
+    dist.x.push_back({h});
+    dist.y.push_back(600 / h);
+    hybrid.x.push_back({x, 200 + 5.0 * i, h, 35});
+    hybrid.y.push_back(0.01 * i);
+  }
+  CalibrationModel m;
+  m.svr_angle = Svr::train(angle, {});
+  m.svr_dist = Svr::train(dist, {});
+  m.hybrid_angle = Svr::train(hybrid, {});
+  m.hybrid_dist = Svr::train(hybrid, {});
+  put(dir, 1, std::string(1, '\1') + m.text());
+}
+
 int main(int argc, char** argv) {
   if (argc != 2) {
     std::cerr << "usage: fuzz_seed_corpus DIR   (writes DIR/sexp, DIR/frame_text, DIR/delimited, DIR/link,\n"
@@ -40,10 +68,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path root = argv[1];
-  for (const char* sub : {"sexp", "frame_text", "delimited", "link", "settings", "model_files", "commands"}) {
+  for (const char* sub : {"sexp", "frame_text", "delimited", "link", "settings", "model_files", "commands", "calibration"}) {
     fs::create_directories(root / sub);
   }
   model_seeds(root / "model_files");
+  calibration_seeds(root / "calibration");
   using percept::frame_text::Dialect;
   for (int i = 0; i < 12; ++i) {
     percept::testing::RandomFrameOptions opt;

@@ -105,3 +105,13 @@ if(TARGET percept-avrsim AND NOT PERCEPT_SANITIZE)
     "${PROJECT_SOURCE_DIR}/models" "${PROJECT_SOURCE_DIR}/sim/scenarios" "${PERCEPT_PYTHON3}")
   set_tests_properties(TeamViewOfTwoPerceptd PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE)
 endif()
+
+# The calibration tools end to end on one head tilt: map, training, Tables
+# 1-3. Not under a sanitizer (the map's 550 renders and the training take
+# minutes there); the calibration library's tests run under them.
+if(NOT PERCEPT_SANITIZE)
+  add_test(NAME CalibrationToolsEndToEnd COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/calibration_tools_test.sh"
+    "$<TARGET_FILE:percept-sim>" "$<TARGET_FILE:percept-train>" "$<TARGET_FILE:percept-eval>"
+    "${PROJECT_SOURCE_DIR}/models" "${PERCEPT_PYTHON3}")
+  set_tests_properties(CalibrationToolsEndToEnd PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
+endif()

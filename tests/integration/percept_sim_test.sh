@@ -20,6 +20,6 @@ json=$(grep -o '"kind"' "$tmp/a/manifest.jsonl" | wc -l)
 [ "$voc" -eq "$json" ] || { echo "VOC has $voc objects, the manifest $json"; exit 1; }
 "$sim" calibration-map --out "$tmp/cal" --no-images --tilts 65 2>/dev/null
 # At 65 degrees of tilt the camera sees only the nearest rows of the map.
-awk -F, 'NR > 1 && $3 > 40 { far++ } NR > 1 { n++ } END { if (n == 0 || far > 0) { print n " rows, " far " beyond 40 cm"; exit 1 } }' "$tmp/cal/evaluation.csv"
+awk -F, 'NR > 1 && $4 > 40 { far++ } NR > 1 { n++ } END { if (n == 0 || far > 0) { print n " rows, " far " beyond 40 cm"; exit 1 } }' "$tmp/cal/evaluation.csv"
 if "$sim" dataset 2>/dev/null; then echo "ran without --out"; exit 1; fi
 echo "percept-sim test passed"

@@ -43,7 +43,7 @@ add_executable(percept_unit_tests
   locate_test.cpp)
 target_link_libraries(percept_unit_tests PRIVATE
   percept_sexp percept_frame_text percept_delimited percept_settings percept_testsupport percept_net_probe
-  percept_service percept_vision_stage percept_pipeline percept_net percept_link percept_firmware_logic percept_ir_model percept_camera percept_render percept_haar percept_dataset percept_detector percept_colour percept_small_models percept_eval_scoring percept_capture percept_live_sim percept_locate percept_opencv GTest::gtest_main GTest::gmock percept_warnings)
+  percept_service percept_vision_stage percept_calibration percept_pipeline percept_net percept_link percept_firmware_logic percept_ir_model percept_camera percept_render percept_haar percept_dataset percept_detector percept_colour percept_small_models percept_eval_scoring percept_capture percept_live_sim percept_locate percept_opencv GTest::gtest_main GTest::gmock percept_warnings)
 target_compile_definitions(percept_unit_tests PRIVATE
   PERCEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(percept_unit_tests DISCOVERY_TIMEOUT 30)
@@ -74,3 +74,10 @@ if(PERCEPT_SANITIZE STREQUAL "thread")
                         percept_testsupport GTest::gtest_main percept_warnings)
   gtest_discover_tests(percept_thread_tests TEST_PREFIX "Threads." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
 endif()
+# Calibration: its methods, training, stage and scoring.
+add_executable(percept_calibration_tests calibration/placement_test.cpp calibration/svr_test.cpp
+               calibration/methods_test.cpp calibration/stage_test.cpp calibration/intrinsics_fit_test.cpp
+               calibration/calibration_eval_test.cpp)
+target_link_libraries(percept_calibration_tests PRIVATE percept_calibration percept_eval_calibration percept_opencv
+                      GTest::gtest_main percept_warnings)
+gtest_discover_tests(percept_calibration_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)

@@ -1,13 +1,14 @@
 // perceptd's VisionStage on rendered frames: each object the frame shows
-// comes out with its kind (teammates by our marker colour), its box, and a
-// bearing and range near the truth; a frame the detector fails on comes
-// back empty, counted, and the next goes on.
+// comes out with its kind (teammates by our marker colour) and its box, which
+// the calibrate stage's head model places near the truth; a frame the
+// detector fails on comes back empty, counted, and the next goes on.
 #include "vision/stage/vision_stage.hpp"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "calibration/calibration_stage.hpp"
 #include "render/renderer.hpp"
 
 namespace percept::vision {
@@ -63,7 +64,17 @@ TEST(VisionStage, EachObjectInViewComesOutOfItsKindNearItsTruth) {
   const camera::Intrinsics intrinsics;
   for (const std::string team : {"yellow", "blue"}) {
     const VisionStage stage(config(team), intrinsics, camera::HeadGeometry{});
-    const v1::Frame out = stage.detect(camera_frame(s.frame.image, 7), std::pair{s.pan_deg, s.tilt_deg});
+    const v1::Frame found = stage.detect(camera_frame(s.frame.image, 7), std::pair{s.pan_deg, s.tilt_deg});
+    EXPECT_EQ(found.objects_size() > 0 ? found.objects(0).bearing_source() : v1::CAMERA, v1::SOURCE_UNSPECIFIED)
+        << "the detector places nothing: the calibrate stage does";
+    pipeline::FrameContext context;
+    context.camera = camera_frame(s.frame.image, 7);
+    context.head = pipeline::HeadPoseDeg{s.pan_deg, s.tilt_deg};
+    context.out = found;
+    calibration::CalibrationConfig geometric;
+    geometric.method = "geometric";
+    calibration::CalibrationStage(geometric, intrinsics, camera::HeadGeometry{}, std::nullopt).process(context);
+    const v1::Frame& out = context.out;
     EXPECT_EQ(out.frame_number(), 7u);
     EXPECT_EQ(out.image_width_px(), 640u);
     EXPECT_FLOAT_EQ(out.head().tilt_deg(), 20.0f);

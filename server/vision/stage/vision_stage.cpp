@@ -94,16 +94,6 @@ v1::Frame VisionStage::detect(const capture::CameraFrame& f, std::optional<std::
     o->mutable_centroid()->set_x_px(static_cast<float>(d.centroid.x));
     o->mutable_centroid()->set_y_px(static_cast<float>(d.centroid.y));
     o->set_visible_fraction(1.0f);
-    if (pose) {
-      const auto floor = camera::pixel_to_plane(camera_, *pose, {d.box.x + d.box.width / 2.0, d.box.y + d.box.height - 1.0});
-      if (floor) {
-        const auto polar = camera::polar_of(*floor);
-        o->set_bearing_deg(static_cast<float>(polar.bearing_deg));
-        o->set_range_cm(static_cast<float>(polar.range_cm));
-        o->set_bearing_source(v1::CAMERA);
-        o->set_range_source(v1::CAMERA);
-      }
-    }
   }
   return out;
 }

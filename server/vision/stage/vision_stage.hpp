@@ -3,10 +3,8 @@
 // folder (vision.models_dir), runs the cascade + SVM detector with the
 // ground prior for the current head pose, and turns each detection into a
 // Frame object: kind (a robot is a teammate when its marker is our team's
-// colour), pixel box and centroid, confidence, and bearing and range from
-// the camera model: the floor point under the box's bottom centre (the
-// object's front contact), measured from the robot's mass centre. The
-// calibration issue replaces this with the paper's regression SVM.
+// colour), pixel box and centroid and confidence. Bearing and range come
+// after, from the calibrate stage (server/calibration/).
 
 #include <atomic>
 #include <cstdint>
@@ -45,6 +43,7 @@ class VisionStage final : public pipeline::Stage {
   // as ever.
   v1::Frame detect(const capture::CameraFrame& frame, std::optional<std::pair<double, double>> head) const;
   std::uint64_t errors() const { return errors_; }
+  const std::string& models_dir() const { return models_dir_; }
 
   std::string name() const override { return "detect"; }
   // detect() on the context's image at its head pose; the objects and the

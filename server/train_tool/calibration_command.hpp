@@ -1,0 +1,11 @@
+#pragma once
+// percept-train calibration: a calibration model folder from placements
+// (server/calibration/). percept-train camera: the camera.* settings from
+// chessboard images.
+
+namespace percept::train {
+
+int calibration_main(int argc, const char* const* argv);
+int camera_main(int argc, const char* const* argv);
+
+}  // namespace percept::train
