@@ -26,3 +26,6 @@ target_link_libraries(svm_stage_bench PRIVATE percept_detector percept_render be
 
 add_executable(fanout_bench fanout_bench.cpp)
 target_link_libraries(fanout_bench PRIVATE percept_net percept_net_probe percept_testsupport percept_warnings)
+
+add_executable(fusion_bench fusion_bench.cpp)
+target_link_libraries(fusion_bench PRIVATE percept_fusion percept_fuzzylite_oracle benchmark::benchmark percept_warnings)

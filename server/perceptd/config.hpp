@@ -6,9 +6,11 @@
 #include <string>
 
 #include "camera/head_geometry.hpp"
+#include "fusion/fusion_config.hpp"
 #include "link/link_config.hpp"
 #include "net/net_config.hpp"
 #include "live/sim_robot.hpp"
+#include "robot/ir_mounts.hpp"
 #include "vision/stage/vision_stage.hpp"
 #include "settings/registry.hpp"
 
@@ -37,6 +39,8 @@ struct Config {
   double pose_x_cm = 0, pose_y_cm = 0, pose_heading_deg = 0;
   sim::SimRobotConfig sim;
   vision::VisionConfig vision;
+  robot::IrGeometry ir_mounts;  // robot.ir_mount.*: this robot's IR sensors S1..S5
+  fusion::FusionConfig fusion;  // fusion.*
   net::NetConfig net;  // net.*, commands.*
 
   // Registers every field; the registry keeps pointers into this object.

@@ -11,6 +11,44 @@ robot:
     y_cm: 0
     # that pose: heading, 0 along x, positive left, degrees [number, default 0]
     heading_deg: 0
+  ir_mount:
+    s1:
+      # beam direction, 0 ahead, positive left [number, default 60]
+      angle_deg: 60
+      # mount ahead of the mass centre [number, default 4.5]
+      x_cm: 4.5
+      # mount left of the mass centre [number, default 7.79]
+      y_cm: 7.79
+    s2:
+      # beam direction, 0 ahead, positive left [number, default 30]
+      angle_deg: 30
+      # mount ahead of the mass centre [number, default 7.79]
+      x_cm: 7.79
+      # mount left of the mass centre [number, default 4.5]
+      y_cm: 4.5
+    s3:
+      # beam direction, 0 ahead, positive left [number, default 0]
+      angle_deg: 0
+      # mount ahead of the mass centre [number, default 9]
+      x_cm: 9
+      # mount left of the mass centre [number, default 0]
+      y_cm: 0
+    s4:
+      # beam direction, 0 ahead, positive left [number, default -30]
+      angle_deg: -30
+      # mount ahead of the mass centre [number, default 7.79]
+      x_cm: 7.79
+      # mount left of the mass centre [number, default -4.5]
+      y_cm: -4.5
+    s5:
+      # beam direction, 0 ahead, positive left [number, default -60]
+      angle_deg: -60
+      # mount ahead of the mass centre [number, default 4.5]
+      x_cm: 4.5
+      # mount left of the mass centre [number, default -7.79]
+      y_cm: -7.79
+    # beam width (emitter to receiver) [number, default 3]
+    beam_width_cm: 3
 log:
   # least severe log level shown (trace|debug|info|warn|error|off) [string, default info]
   level: info
@@ -192,6 +230,30 @@ vision:
   prior_tolerance: 0
   # report only detections at least this sure (0..1; the SVM stage's own threshold is 0.5, so up to 0.5 nothing changes): fewer false alarms, fewer objects found (percept-eval --confidences shows both) [number, default 0]
   min_confidence: 0
+fusion:
+  # run the camera/IR fusion stage (fuse) after detection [boolean, default true]
+  enabled: true
+  sets:
+    # SHADOW (too near for the IR) starts to fall and VERYCLOSE to rise, cm from the mass centre [number, default 17]
+    veryclose_from_cm: 17
+    # SHADOW is 0 and VERYCLOSE 1 from here, cm [number, default 21]
+    shadow_to_cm: 21
+    # VERYCLOSE starts to fall and CLOSE to rise, cm [number, default 25]
+    close_from_cm: 25
+    # VERYCLOSE is 0 and CLOSE 1 from here, cm [number, default 35]
+    veryclose_to_cm: 35
+    # CLOSE starts to fall and FAR to rise, cm [number, default 45]
+    far_from_cm: 45
+    # CLOSE is 0 and FAR 1 from here, cm [number, default 60]
+    close_to_cm: 60
+  # an object is in an IR beam when its floor point is within this of the beam's axis, cm [number, default 6]
+  beam_lateral_cm: 6
+  # the beam's range is the object's when it agrees with the camera's within max(agree_cm, agree_fraction x camera range) [number, default 8]
+  agree_cm: 8
+  # see agree_cm [number, default 0.2]
+  agree_fraction: 0.2
+  # report a valid IR range that no camera object explains as an OBSTACLE (IR sources) [boolean, default true]
+  ir_obstacles: true
 net:
   # serve frames to clients (TCP, UDP, multicast, metrics) [boolean, default true]
   enabled: true

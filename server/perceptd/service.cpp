@@ -11,6 +11,7 @@
 #include <boost/asio.hpp>
 #include <spdlog/spdlog.h>
 
+#include "fusion/fusion_stage.hpp"
 #include "net/metrics_http.hpp"
 #include "net/server.hpp"
 #include "perceptd/metrics_text.hpp"
@@ -79,6 +80,7 @@ class Running {
       auto v = std::make_unique<vision::VisionStage>(config_.vision, sources_.intrinsics(), config_.head);
       vision_ = v.get();
       stages_.add(std::move(v), config_.vision.enabled);
+      stages_.add(std::make_unique<fusion::FusionStage>(config_.fusion, config_.ir_mounts), config_.fusion.enabled);
     }
     if (config_.net.enabled) start_network();
   }

@@ -6,14 +6,8 @@
 namespace percept::sim {
 
 void IrSensorsSpec::register_all(settings::Registry& r, const std::string& p) {
-  for (std::size_t i = 0; i < mounts.size(); ++i) {
-    const std::string s = p + "s" + std::to_string(i + 1) + ".";
-    r.add(s + "angle_deg", &mounts[i].angle_deg, "beam direction, 0 ahead, positive left");
-    r.add(s + "x_cm", &mounts[i].x_cm, "mount ahead of the mass centre");
-    r.add(s + "y_cm", &mounts[i].y_cm, "mount left of the mass centre");
-  }
+  IrGeometry::register_all(r, p);
   r.add(p + "height_cm", &height_cm, "beam height above the floor");
-  r.add(p + "beam_width_cm", &beam_width_cm, "beam width (three parallel rays)");
   r.add(p + "max_range_cm", &max_range_cm, "distance reported when the beam hits nothing");
 }
 

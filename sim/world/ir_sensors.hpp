@@ -7,21 +7,18 @@
 #include <array>
 #include <string>
 
+#include "robot/ir_mounts.hpp"
 #include "settings/registry.hpp"
 #include "world/world.hpp"
 
 namespace percept::sim {
 
-struct IrMount {
-  double angle_deg;  // 0 ahead, positive left
-  double x_cm, y_cm; // robot frame
-};
+using robot::IrMount;
 
-struct IrSensorsSpec {
-  // S1 (left) .. S5 (right), on a 9 cm arc.
-  std::array<IrMount, 5> mounts{{{60, 4.5, 7.79}, {30, 7.79, 4.5}, {0, 9, 0}, {-30, 7.79, -4.5}, {-60, 4.5, -7.79}}};
+// The mounts and beam width (robot::IrGeometry, shared with the service),
+// plus what only the simulated world needs.
+struct IrSensorsSpec : robot::IrGeometry {
   double height_cm = 3.0;
-  double beam_width_cm = 3.0;
   double max_range_cm = 150.0;  // nothing nearer: reads as this
 
   void register_all(settings::Registry& registry, const std::string& prefix);

@@ -33,6 +33,22 @@ static void model_seeds(const fs::path& dir) {
   seed(3, "colour.yml", [](const std::string& p) { small_colour_classifier().save(p); });
 }
 
+// The fusion fuzzer's input: a selector byte, then doubles and flag bytes
+// (one evaluation: camera, IR, rule distance; a frame: objects, IR ranges).
+void fusion_seeds(const fs::path& dir) {
+  const auto bytes = [](std::initializer_list<double> values, char selector) {
+    std::string s(1, selector);
+    for (double v : values) {
+      s.append(reinterpret_cast<const char*>(&v), sizeof v);
+      s.push_back(1);
+    }
+    return s;
+  };
+  put(dir, 0, bytes({12, 11, 30, 15, 30}, 0));
+  put(dir, 1, bytes({-5, 50, 0, 48, 48}, 0));
+  put(dir, 2, bytes({2, 42, 31, 14, 70, 20, 9}, 3));
+}
+
 int main(int argc, char** argv) {
   if (argc != 2) {
     std::cerr << "usage: fuzz_seed_corpus DIR   (writes DIR/sexp, DIR/frame_text, DIR/delimited, DIR/link,\n"
@@ -40,7 +56,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path root = argv[1];
-  for (const char* sub : {"sexp", "frame_text", "delimited", "link", "settings", "model_files", "commands"}) {
+  for (const char* sub : {"sexp", "frame_text", "delimited", "link", "settings", "model_files", "commands", "fusion"}) {
     fs::create_directories(root / sub);
   }
   model_seeds(root / "model_files");
@@ -106,5 +122,6 @@ int main(int argc, char** argv) {
   c.mutable_ping()->set_nonce(3);
   percept::delimited::append(c, stream);
   put(root / "commands", i++, stream);
+  fusion_seeds(root / "fusion");
   return 0;
 }

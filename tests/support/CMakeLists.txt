@@ -27,3 +27,15 @@ target_link_libraries(percept_small_models PUBLIC percept_colour PRIVATE percept
 add_library(percept_net_probe STATIC net_probe.cpp)
 target_include_directories(percept_net_probe PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(percept_net_probe PUBLIC percept_proto percept_delimited PRIVATE percept_warnings)
+
+# The fusion oracle: fuzzylite (a separate program, GPL-3, never linked) on
+# tests/oracle/fusion_rules.fll (fusion_oracle_test, fusion_bench).
+find_program(PERCEPT_FUZZYLITE fuzzylite)
+if(NOT PERCEPT_FUZZYLITE)
+  set(PERCEPT_FUZZYLITE "")
+endif()
+add_library(percept_fuzzylite_oracle STATIC fuzzylite_oracle.cpp)
+target_include_directories(percept_fuzzylite_oracle PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(percept_fuzzylite_oracle PRIVATE PERCEPT_FUZZYLITE="${PERCEPT_FUZZYLITE}"
+                           PERCEPT_FUSION_FLL="${PROJECT_SOURCE_DIR}/tests/oracle/fusion_rules.fll")
+target_link_libraries(percept_fuzzylite_oracle PRIVATE percept_warnings)
