@@ -4,6 +4,12 @@ add_library(percept_eval_scoring STATIC detection_eval.cpp explain.cpp)
 target_include_directories(percept_eval_scoring PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(percept_eval_scoring PUBLIC percept_detector percept_dataset PRIVATE percept_warnings)
 
+# percept-eval fusion: camera, IR and fused errors on simulated scenes.
+add_library(percept_fusion_eval STATIC fusion_eval.cpp fusion_report.cpp)
+target_include_directories(percept_fusion_eval PUBLIC ${PROJECT_SOURCE_DIR}/server)
+target_link_libraries(percept_fusion_eval PUBLIC percept_fusion percept_vision_stage percept_robot percept_camera
+                      PRIVATE percept_render percept_world percept_ir_model percept_link spdlog::spdlog percept_warnings)
+
 add_executable(percept-eval main.cpp colour_eval.cpp)
-target_link_libraries(percept-eval PRIVATE percept_eval_scoring percept_detector percept_colour percept_dataset percept_camera percept_cli percept_warnings)
+target_link_libraries(percept-eval PRIVATE percept_fusion_eval percept_eval_scoring percept_detector percept_colour percept_dataset percept_camera percept_cli percept_warnings)
 install(TARGETS percept-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -27,6 +27,7 @@
 #include "eval_tool/colour_eval.hpp"
 #include "eval_tool/detection_eval.hpp"
 #include "eval_tool/explain.hpp"
+#include "eval_tool/fusion_eval.hpp"
 #include "vision/dataset/sim_manifest.hpp"
 #include "vision/detector/detect_settings.hpp"
 #include "vision/detector/detector.hpp"
@@ -110,6 +111,22 @@ void print_details(const std::map<Row, eval::Tally>& tally) {
   }
 }
 
+// percept-eval fusion: camera, IR and fused errors per distance band.
+int run_fusion(const vision::DetectSettings& detect, const std::string& models, const camera::Intrinsics& intrinsics,
+               const camera::HeadGeometry& head, const fusion::FusionConfig& fusion, const robot::IrGeometry& mounts,
+               const eval::FusionEvalOptions& options, const std::string& json) {
+  vision::VisionConfig vision;
+  vision.detect = detect;
+  if (!models.empty()) vision.models_dir = models;
+  eval::FusionStages stages = eval::make_fusion_stages(vision, intrinsics, head, fusion, mounts);
+  const auto result = eval::run_fusion_eval(options, stages, intrinsics, head, mounts, [](int done, int total) {
+    if (done == total || done % std::max(1, total / 10) == 0) std::fprintf(stderr, "fusion: %d/%d scenes\n", done, total);
+  });
+  std::fputs(eval::fusion_table(result).c_str(), stdout);
+  if (!json.empty()) std::ofstream(json) << eval::fusion_json(result, options);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -126,9 +143,16 @@ int main(int argc, char** argv) {
   bool compare = false;
   std::uint32_t colour_images = 200;
   registry.add("colour.train_images", &colour_images, "colour: training images sampled for pixels");
+  fusion::FusionConfig fusion_config;
+  robot::IrGeometry ir_mounts;
+  fusion_config.register_all(registry, "fusion.");
+  ir_mounts.register_all(registry, "robot.ir_mount.");
+  std::uint32_t fusion_seed = 1, fusion_scenes = 300;
   po::options_description desc("Options");
   cli::add_standard_options(desc, standard);
-  desc.add_options()("command", po::value(&command), "detection | colour")
+  desc.add_options()("command", po::value(&command), "detection | colour | fusion")
+      ("seed", po::value(&fusion_seed)->default_value(fusion_seed), "fusion: seed of the simulated scenes")
+      ("scenes", po::value(&fusion_scenes)->default_value(fusion_scenes), "fusion: how many scenes to render")
       ("dataset", po::value(&dataset)->value_name("DIR"), "PASCAL VOC dataset (held out from training)")
       ("models", po::value(&models)->value_name("DIR"), "model folder (one sub-folder per model)")
       ("classes", po::value(&classes)->default_value("ball,robot,goal"), "comma-separated models to evaluate")
@@ -153,7 +177,9 @@ int main(int argc, char** argv) {
                              "Evaluates detection models on a labelled dataset: recall, classification rate,\n"
                              "precision, false positives per frame and stage timing, per model and lux.\n"
                              "Usage: percept-eval detection --dataset DIR --models DIR [--classes ball,robot,goal]\n"
-                             "       percept-eval colour --train DIR --dataset DIR [--kernels linear,rbf,...]",
+                             "       percept-eval colour --train DIR --dataset DIR [--kernels linear,rbf,...]\n"
+                             "       percept-eval fusion [--seed N] [--scenes N] [--models DIR] [--json FILE]: range and\n"
+                             "         bearing errors of camera, IR and their fusion per distance band on simulated scenes",
                              desc, standard, registry, vm, &pos)) {
     return *code;
   }
@@ -162,7 +188,13 @@ int main(int argc, char** argv) {
       if (train.empty() || dataset.empty()) throw std::invalid_argument("colour needs --train and --dataset");
       return eval::run_colour(train, dataset, settings::split_list(kernels), static_cast<int>(colour_images), json);
     }
-    if (command != "detection") throw std::invalid_argument("unknown command '" + command + "' (detection | colour)");
+    if (command == "fusion") {
+      return run_fusion(detect_settings, models, intrinsics, head, fusion_config, ir_mounts,
+                        {fusion_seed, static_cast<int>(fusion_scenes), 780}, json);
+    }
+    if (command != "detection") {
+      throw std::invalid_argument("unknown command '" + command + "' (detection | colour | fusion)");
+    }
     if (dataset.empty() || models.empty()) throw std::invalid_argument("--dataset and --models are required");
     vision::Detector detector = vision::Detector::load(models, settings::split_list(classes));
     detector.set_camera(camera::CameraModel(intrinsics));
