@@ -73,14 +73,14 @@ bool FrameFusion::agrees(const Reading& camera, const Reading& ir) const {
 void FrameFusion::fuse_object(v1::Object& o, const std::optional<IrRanges>& ir,
                               std::array<bool, robot::IrGeometry::kSensors>& used, FusionCounts& counts) const {
   o.set_ir_sensor(0);
-  const bool located = o.bearing_source() != v1::SOURCE_UNSPECIFIED && o.range_source() != v1::SOURCE_UNSPECIFIED;
-  if (!located) return;  // no head pose: the camera gave no place, nor can a beam be chosen
-  if (!finite(o.bearing_deg(), o.range_cm())) {  // counted, and no longer claimed to come from the camera
-    ++counts.bad_inputs;
+  const bool has_bearing = o.bearing_source() != v1::SOURCE_UNSPECIFIED, has_range = o.range_source() != v1::SOURCE_UNSPECIFIED;
+  if ((has_bearing || has_range) && !finite(has_bearing ? o.bearing_deg() : 0.0, has_range ? o.range_cm() : 0.0)) {
+    ++counts.bad_inputs;  // counted, and no longer claimed to come from a sensor
     o.set_bearing_source(v1::SOURCE_UNSPECIFIED);
     o.set_range_source(v1::SOURCE_UNSPECIFIED);
     return;
   }
+  if (!has_bearing || !has_range) return;  // no head pose: the camera gave no place, nor can a beam be chosen
   ++counts.objects;
   RuleInputs in{{o.bearing_deg(), o.range_cm(), true}, {}, 0};
   const auto beam = beam_of(in.camera.bearing_deg, in.camera.range_cm);
