@@ -31,6 +31,8 @@ void Config::register_all(settings::Registry& r) {
   sim.register_all(r, "sim.");
   vision.register_all(r);
   calibration.register_all(r);
+  ir_mounts.register_all(r, "robot.ir_mount.");
+  fusion.register_all(r, "fusion.");
   net.register_all(r);
 }
 

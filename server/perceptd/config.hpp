@@ -6,10 +6,12 @@
 #include <string>
 
 #include "camera/head_geometry.hpp"
+#include "fusion/fusion_config.hpp"
 #include "link/link_config.hpp"
 #include "net/net_config.hpp"
 #include "live/sim_robot.hpp"
 #include "calibration/calibration_stage.hpp"
+#include "robot/ir_mounts.hpp"
 #include "vision/stage/vision_stage.hpp"
 #include "settings/registry.hpp"
 
@@ -39,6 +41,8 @@ struct Config {
   sim::SimRobotConfig sim;
   vision::VisionConfig vision;
   calibration::CalibrationConfig calibration;
+  robot::IrGeometry ir_mounts;  // robot.ir_mount.*: this robot's IR sensors S1..S5
+  fusion::FusionConfig fusion;  // fusion.*
   net::NetConfig net;  // net.*, commands.*
 
   // Registers every field; the registry keeps pointers into this object.

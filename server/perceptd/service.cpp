@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "calibration/calibration_stage.hpp"
+#include "fusion/fusion_stage.hpp"
 #include "net/metrics_http.hpp"
 #include "net/server.hpp"
 #include "perceptd/metrics_text.hpp"
@@ -83,6 +84,7 @@ class Running {
       stages_.add(std::make_unique<calibration::CalibrationStage>(config_.calibration, config_.camera, config_.head,
                                                                   vision_->models_dir()),
                   config_.calibration.enabled);
+      stages_.add(std::make_unique<fusion::FusionStage>(config_.fusion, config_.ir_mounts), config_.fusion.enabled);
     }
     if (config_.net.enabled) start_network();
   }
