@@ -122,7 +122,7 @@ class Field {
 bool is_object_key(std::string_view key) {
   static constexpr std::string_view kKeys[] = {"object_name", "id", "angle", "dist", "vel",
                                                "source", "ir_sensor", "conf", "visible",
-                                               "box", "centroid"};
+                                               "box", "centroid", "vel_cm_s", "track"};
   for (auto k : kKeys) {
     if (k == key) return true;
   }
@@ -162,6 +162,12 @@ void object_field(Field& f, v1::Object& o) {
   } else if (key == "centroid") {
     o.mutable_centroid()->set_x_px(f.real32(0));
     o.mutable_centroid()->set_y_px(f.real32(1));
+  } else if (key == "vel_cm_s") {
+    o.set_vx_cm_s(f.real32(0));
+    o.set_vy_cm_s(f.real32(1));
+  } else if (key == "track") {
+    o.set_track_age_frames(f.u32(0));
+    o.set_track_confirmed(f.symbol(1) == "confirmed");
   }
 }
 

@@ -2,6 +2,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <string_view>
 
 #include "frame_text/frame_text.hpp"
 #include "frame_text/names.hpp"
@@ -70,6 +71,30 @@ void header(Writer& w, const v1::Frame& f, bool extended) {
   }
 }
 
+// Whether `v` written with `decimals` shows a digit other than 0 (or is not
+// finite): a key written only then reads back as written (the fixed point).
+bool shows_nonzero(double v, int decimals) {
+  if (!std::isfinite(v)) return true;
+  std::array<char, 340> buf{};
+  const auto end = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::fixed, decimals).ptr;
+  return std::string_view(buf.data(), static_cast<std::size_t>(end - buf.data())).find_first_of("123456789") !=
+         std::string_view::npos;
+}
+
+// The track stage's fields, each only when set (absent reads as unset).
+void track_fields(Writer& w, const v1::Object& o) {
+  if (shows_nonzero(o.vx_cm_s(), kLengthDecimals) || shows_nonzero(o.vy_cm_s(), kLengthDecimals)) {
+    w.open("vel_cm_s");
+    real(w, o.vx_cm_s(), kLengthDecimals);
+    real(w, o.vy_cm_s(), kLengthDecimals);
+    w.close();
+  }
+  if (o.track_age_frames() != 0 || o.track_confirmed()) {
+    w.open("track").unsigned_integer(o.track_age_frames()).symbol(o.track_confirmed() ? "confirmed" : "tentative");
+    w.close();
+  }
+}
+
 void object_fields(Writer& w, const v1::Object& o, bool extended) {
   w.open("object_name").symbol(kind_name(o.kind())).close();
   w.open("angle");
@@ -101,6 +126,7 @@ void object_fields(Writer& w, const v1::Object& o, bool extended) {
     real(w, o.centroid().y_px(), kPixelDecimals);
     w.close();
   }
+  track_fields(w, o);
 }
 
 // Cells are written one string per row, a digit per cell: 0 occupied, 1 free,

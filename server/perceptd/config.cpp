@@ -30,6 +30,7 @@ void Config::register_all(settings::Registry& r) {
   r.add("robot.pose.heading_deg", &pose_heading_deg, "that pose: heading, 0 along x, positive left, degrees");
   sim.register_all(r, "sim.");
   vision.register_all(r);
+  tracking.register_all(r);
   net.register_all(r);
 }
 

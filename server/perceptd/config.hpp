@@ -9,6 +9,7 @@
 #include "link/link_config.hpp"
 #include "net/net_config.hpp"
 #include "live/sim_robot.hpp"
+#include "tracking/tracking_config.hpp"
 #include "vision/stage/vision_stage.hpp"
 #include "settings/registry.hpp"
 
@@ -37,6 +38,7 @@ struct Config {
   double pose_x_cm = 0, pose_y_cm = 0, pose_heading_deg = 0;
   sim::SimRobotConfig sim;
   vision::VisionConfig vision;
+  tracking::TrackingConfig tracking;
   net::NetConfig net;  // net.*, commands.*
 
   // Registers every field; the registry keeps pointers into this object.

@@ -192,6 +192,36 @@ vision:
   prior_tolerance: 0
   # report only detections at least this sure (0..1; the SVM stage's own threshold is 0.5, so up to 0.5 nothing changes): fewer false alarms, fewer objects found (percept-eval --confidences shows both) [number, default 0]
   min_confidence: 0
+tracking:
+  # track objects across frames: track ids, velocity in cm/s, fuzzy velocity [boolean, default true]
+  enabled: true
+  # standard deviation of a detection's bearing, degrees [number, default 1]
+  bearing_sigma_deg: 1
+  # standard deviation of a detection's range, cm (constant part) [number, default 2]
+  range_sigma_cm: 2
+  # standard deviation of a detection's range, part proportional to the range (0.06: 6%) [number, default 0.06]
+  range_sigma_frac: 0.06
+  # process noise: standard deviation of an object's acceleration, cm/s^2 (constant-velocity model) [number, default 150]
+  accel_sigma_cm_s2: 150
+  # standard deviation of a new track's velocity (it starts at rest), cm/s [number, default 100]
+  init_speed_sigma_cm_s: 100
+  # a detection may join a track below this squared Mahalanobis distance (chi-square, 2 dof; 9.21: 99%) [number, default 9.21]
+  gate_chi2: 9.21
+  # detections a new track needs to be confirmed [non-negative integer, default 3]
+  confirm_hits: 3
+  # frames in a row without its object that end a confirmed track [non-negative integer, default 10]
+  end_misses: 10
+  # frames in a row without its object that end a track not yet confirmed [non-negative integer, default 2]
+  tentative_end_misses: 2
+  # a track unseen this many seconds ends, whatever its misses [number, default 1]
+  max_coast_s: 1
+  fuzzy:
+    # fuzzy velocity: difP (centroid displacement per frame over the image diagonal) up to which low is 1 [number, default 0.005]
+    low_full: 0.005
+    # fuzzy velocity: difP where medium is 1 (low and high reach 0) [number, default 0.02]
+    medium_peak: 0.02
+    # fuzzy velocity: difP from which high is 1 (medium reaches 0) [number, default 0.06]
+    high_full: 0.06
 net:
   # serve frames to clients (TCP, UDP, multicast, metrics) [boolean, default true]
   enabled: true

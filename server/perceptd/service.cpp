@@ -18,6 +18,7 @@
 #include "perceptd/status_line.hpp"
 #include "pipeline/latest_frame.hpp"
 #include "pipeline/pipeline.hpp"
+#include "tracking/track_stage.hpp"
 #include "vision/stage/vision_stage.hpp"
 
 namespace percept::perceptd {
@@ -79,6 +80,9 @@ class Running {
       auto v = std::make_unique<vision::VisionStage>(config_.vision, sources_.intrinsics(), config_.head);
       vision_ = v.get();
       stages_.add(std::move(v), config_.vision.enabled);
+      auto t = std::make_unique<tracking::TrackStage>(config_.tracking, sources_.intrinsics(), config_.head);
+      tracking_ = t.get();
+      stages_.add(std::move(t), config_.tracking.enabled);
     }
     if (config_.net.enabled) start_network();
   }
@@ -186,6 +190,7 @@ class Running {
       const auto [counts, objects] = seen_.take();
       out += fmt::format(" detect_errors={} seen={} objects={}", vision_->errors(), counts, objects);
     }
+    if (tracking_ && config_.tracking.enabled) out += tracking::status_figures(tracking_->figures());
     return out;
   }
 
@@ -227,6 +232,7 @@ class Running {
   Sources sources_;
   pipeline::Pipeline stages_;
   vision::VisionStage* vision_ = nullptr;
+  tracking::TrackStage* tracking_ = nullptr;
   std::unique_ptr<net::Server> server_;
   std::unique_ptr<net::MetricsHttp> metrics_;
   asio::signal_set signals_;

@@ -14,6 +14,13 @@ v1::Frame random_frame(std::uint64_t seed, const RandomFrameOptions& options) {
     return std::uniform_int_distribution<std::int64_t>(lo, hi)(rng);
   };
 
+  // The track fields from a stream of their own, so the other fields stay
+  // what they were for a seed before tracks existed.
+  std::mt19937_64 track_rng(seed ^ 0x747261636bULL);
+  auto track_uni = [&](double lo, double hi) {
+    return static_cast<float>(std::uniform_real_distribution<double>(lo, hi)(track_rng));
+  };
+
   v1::Frame f;
   f.set_frame_number(static_cast<std::uint64_t>(integer(0, 10'000'000)));
   f.set_t_capture_us(integer(0, 86'400'000'000));
@@ -44,6 +51,12 @@ v1::Frame random_frame(std::uint64_t seed, const RandomFrameOptions& options) {
     o->set_ir_sensor(static_cast<std::uint32_t>(integer(0, 5)));
     o->set_confidence(uni(0.5, 1));
     o->set_visible_fraction(uni(0.3, 1));
+    if (track_uni(0, 1) < 0.8) {  // most objects have a track
+      o->set_vx_cm_s(track_uni(-300, 300));
+      o->set_vy_cm_s(track_uni(-300, 300));
+      o->set_track_age_frames(static_cast<std::uint32_t>(track_uni(1, 5000)));
+      o->set_track_confirmed(o->track_age_frames() > 2);
+    }
     if (integer(0, 9) > 0) {  // most objects were seen by the camera
       auto* b = o->mutable_box();
       b->set_x_px(static_cast<std::int32_t>(integer(-20, 620)));

@@ -40,10 +40,12 @@ add_executable(percept_unit_tests
   net_commands_test.cpp
   frame_encoding_test.cpp
   net_server_test.cpp
-  locate_test.cpp)
+  locate_test.cpp
+  fuzzy_velocity_test.cpp
+  track_stage_test.cpp)
 target_link_libraries(percept_unit_tests PRIVATE
   percept_sexp percept_frame_text percept_delimited percept_settings percept_testsupport percept_net_probe
-  percept_service percept_vision_stage percept_pipeline percept_net percept_link percept_firmware_logic percept_ir_model percept_camera percept_render percept_haar percept_dataset percept_detector percept_colour percept_small_models percept_eval_scoring percept_capture percept_live_sim percept_locate percept_opencv GTest::gtest_main GTest::gmock percept_warnings)
+  percept_service percept_vision_stage percept_tracking percept_pipeline percept_net percept_link percept_firmware_logic percept_ir_model percept_camera percept_render percept_haar percept_dataset percept_detector percept_colour percept_small_models percept_eval_scoring percept_capture percept_live_sim percept_locate percept_opencv GTest::gtest_main GTest::gmock percept_warnings)
 target_compile_definitions(percept_unit_tests PRIVATE
   PERCEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(percept_unit_tests DISCOVERY_TIMEOUT 30)

@@ -32,6 +32,8 @@ inline std::string frame_differences(const v1::Frame& expected, const v1::Frame&
   set(v1::HeadPose::descriptor(), "tilt_deg", kAngleDecimals);
   set(v1::Object::descriptor(), "bearing_deg", kAngleDecimals);
   set(v1::Object::descriptor(), "range_cm", kLengthDecimals);
+  set(v1::Object::descriptor(), "vx_cm_s", kLengthDecimals);
+  set(v1::Object::descriptor(), "vy_cm_s", kLengthDecimals);
   set(v1::Object::descriptor(), "confidence", kFractionDecimals);
   set(v1::Object::descriptor(), "visible_fraction", kFractionDecimals);
   set(v1::FuzzyVelocity::descriptor(), "low", kFractionDecimals);
