@@ -18,6 +18,7 @@
 #include <optional>
 #include <tuple>
 #include <sstream>
+#include <string_view>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -27,6 +28,7 @@
 #include "eval_tool/colour_eval.hpp"
 #include "eval_tool/detection_eval.hpp"
 #include "eval_tool/explain.hpp"
+#include "eval_tool/track_eval_main.hpp"
 #include "vision/dataset/sim_manifest.hpp"
 #include "vision/detector/detect_settings.hpp"
 #include "vision/detector/detector.hpp"
@@ -113,6 +115,7 @@ void print_details(const std::map<Row, eval::Tally>& tally) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "tracks") return eval::tracks_main(argc - 1, argv + 1);
   settings::Registry registry;
   vision::DetectSettings detect_settings;  // as perceptd's
   camera::Intrinsics intrinsics;
@@ -128,7 +131,7 @@ int main(int argc, char** argv) {
   registry.add("colour.train_images", &colour_images, "colour: training images sampled for pixels");
   po::options_description desc("Options");
   cli::add_standard_options(desc, standard);
-  desc.add_options()("command", po::value(&command), "detection | colour")
+  desc.add_options()("command", po::value(&command), "detection | colour | tracks")
       ("dataset", po::value(&dataset)->value_name("DIR"), "PASCAL VOC dataset (held out from training)")
       ("models", po::value(&models)->value_name("DIR"), "model folder (one sub-folder per model)")
       ("classes", po::value(&classes)->default_value("ball,robot,goal"), "comma-separated models to evaluate")
@@ -153,7 +156,8 @@ int main(int argc, char** argv) {
                              "Evaluates detection models on a labelled dataset: recall, classification rate,\n"
                              "precision, false positives per frame and stage timing, per model and lux.\n"
                              "Usage: percept-eval detection --dataset DIR --models DIR [--classes ball,robot,goal]\n"
-                             "       percept-eval colour --train DIR --dataset DIR [--kernels linear,rbf,...]",
+                             "       percept-eval colour --train DIR --dataset DIR [--kernels linear,rbf,...]\n"
+                             "       percept-eval tracks [--seed N] [--frames N] [--json FILE]  (tracks --help)",
                              desc, standard, registry, vm, &pos)) {
     return *code;
   }

@@ -215,6 +215,8 @@ tracking:
   tentative_end_misses: 2
   # a track unseen this many seconds ends, whatever its misses [number, default 1]
   max_coast_s: 1
+  # a track whose predicted position is out of the image (the head looked away) takes no misses, so it ends only after max_coast_s [boolean, default true]
+  coast_out_of_view: true
   fuzzy:
     # fuzzy velocity: difP (centroid displacement per frame over the image diagonal) up to which low is 1 [number, default 0.005]
     low_full: 0.005

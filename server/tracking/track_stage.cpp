@@ -73,7 +73,8 @@ void TrackStage::process(pipeline::FrameContext& context) {
     detections.push_back(detection_at(class_of(o.kind()), o.bearing_deg(), o.range_cm(), config_));
     index.push_back(i);
   }
-  const std::vector<std::uint32_t> ids = tracker_.step(context.camera.t_capture_us, context.field_pose, detections);
+  const std::vector<std::uint32_t> ids =
+      tracker_.step(context.camera.t_capture_us, context.field_pose, detections, in_view(context));
   last_ids_.assign(static_cast<std::size_t>(objects.size()), 0);
   for (std::size_t k = 0; k < ids.size(); ++k) {
     Track* track = tracker_.find(ids[k]);
@@ -91,6 +92,19 @@ void TrackStage::process(pipeline::FrameContext& context) {
   ended_ = n.ended;
   resets_ = n.resets;
   zero_dt_ = n.zero_dt;
+}
+
+// With the head pose known: whether a track's predicted floor point falls
+// in the image. None (every track can miss) without it or when switched off.
+Tracker::InView TrackStage::in_view(const pipeline::FrameContext& c) const {
+  if (!config_.coast_out_of_view || !camera_pose_) return {};
+  const double w = c.out.image_width_px() ? c.out.image_width_px() : c.camera.image.cols;
+  const double h = c.out.image_height_px() ? c.out.image_height_px() : c.camera.image.rows;
+  return [this, w, h](const Track& t) {
+    const Eigen::Vector2d p = t.filter.position();
+    const auto px = camera::robot_to_pixel(camera_, *camera_pose_, {p.x(), p.y(), 0.0});
+    return px && px->x() >= 0 && px->y() >= 0 && px->x() < w && px->y() < h;
+  };
 }
 
 void TrackStage::write_object(v1::Object& o, Track& track, const pipeline::FrameContext& context) const {

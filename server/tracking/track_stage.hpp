@@ -51,6 +51,7 @@ class TrackStage final : public pipeline::Stage {
   const Tracker& tracker() const { return tracker_; }
 
  private:
+  Tracker::InView in_view(const pipeline::FrameContext& context) const;
   void write_object(v1::Object& o, Track& track, const pipeline::FrameContext& context) const;
   double difference_px(const v1::Object& o, const Track& track, const pipeline::FrameContext& context) const;
   Sighting sighting_of(const v1::Object& o, const Detection& d, const pipeline::FrameContext& context) const;

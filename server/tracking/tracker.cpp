@@ -92,7 +92,7 @@ std::vector<int> Tracker::associate(const std::vector<Detection>& detections) co
 }
 
 std::vector<std::uint32_t> Tracker::step(Micros t_us, const std::optional<capture::FieldPose>& pose,
-                                         const std::vector<Detection>& detections) {
+                                         const std::vector<Detection>& detections, const InView& in_view) {
   advance(t_us, pose);
   const std::vector<int> match = associate(detections);
   std::vector<std::uint32_t> out(detections.size(), 0);
@@ -100,7 +100,7 @@ std::vector<std::uint32_t> Tracker::step(Micros t_us, const std::optional<captur
     Track& track = tracks_[t];
     ++track.age_frames;
     if (match[t] < 0) {
-      ++track.misses;
+      if (!in_view || in_view(track)) ++track.misses;
       continue;
     }
     const Detection& d = detections[static_cast<std::size_t>(match[t])];

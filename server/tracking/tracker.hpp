@@ -8,6 +8,7 @@
 // max_coast_s). A capture time going backwards drops every track (counted).
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -64,10 +65,14 @@ class Tracker {
  public:
   explicit Tracker(const TrackingConfig& config);
 
+  // Whether a track's predicted position is where the camera looks; a
+  // track out of view takes no miss (it coasts, up to max_coast_s).
+  using InView = std::function<bool(const Track&)>;
+
   // One frame at `t_us` (robot at `pose` when known). Returns, per
   // detection, the id of the track it joined or started.
   std::vector<std::uint32_t> step(Micros t_us, const std::optional<capture::FieldPose>& pose,
-                                  const std::vector<Detection>& detections);
+                                  const std::vector<Detection>& detections, const InView& in_view = {});
 
   const std::vector<Track>& tracks() const { return tracks_; }
   Track* find(std::uint32_t id);

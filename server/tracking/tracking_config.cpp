@@ -19,6 +19,9 @@ void TrackingConfig::register_all(settings::Registry& r) {
   r.add("tracking.tentative_end_misses", &tentative_end_misses,
         "frames in a row without its object that end a track not yet confirmed");
   r.add("tracking.max_coast_s", &max_coast_s, "a track unseen this many seconds ends, whatever its misses");
+  r.add("tracking.coast_out_of_view", &coast_out_of_view,
+        "a track whose predicted position is out of the image (the head looked away) takes no misses, so it "
+        "ends only after max_coast_s");
   r.add("tracking.fuzzy.low_full", &fuzzy.low_full,
         "fuzzy velocity: difP (centroid displacement per frame over the image diagonal) up to which low is 1");
   r.add("tracking.fuzzy.medium_peak", &fuzzy.medium_peak,

@@ -36,6 +36,7 @@ struct TrackingConfig {
   std::uint32_t end_misses = 10;           // misses in a row that end a confirmed track
   std::uint32_t tentative_end_misses = 2;  // ... a tentative one
   double max_coast_s = 1.0;                // a track unseen this long ends whatever its misses
+  bool coast_out_of_view = true;           // a track predicted out of the image takes no misses
   FuzzySets fuzzy;
 
   void register_all(settings::Registry& registry);

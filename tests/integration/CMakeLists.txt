@@ -105,3 +105,10 @@ if(TARGET percept-avrsim AND NOT PERCEPT_SANITIZE)
     "${PROJECT_SOURCE_DIR}/models" "${PROJECT_SOURCE_DIR}/sim/scenarios" "${PERCEPT_PYTHON3}")
   set_tests_properties(TeamViewOfTwoPerceptd PROPERTIES TIMEOUT 90 RUN_SERIAL TRUE)
 endif()
+
+# percept-eval tracks, short: 60 simulated frames through detect and track
+# (about 2 s); the ball's track must survive its 5 withheld detections.
+add_test(NAME PerceptEvalTracksShortRun
+  COMMAND "$<TARGET_FILE:percept-eval>" tracks --quiet --seed 5 --frames 60 --json -)
+set_tests_properties(PerceptEvalTracksShortRun PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "\"withheld_frames\": 5, \"id_before\": [1-9][0-9]*, \"id_after\": [1-9][0-9]*, \"kept\": true")

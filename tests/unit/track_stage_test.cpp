@@ -130,6 +130,26 @@ TEST(TrackStage, TrackSurvivesAFiveFrameGapAndItsIdComesBack) {
   EXPECT_NEAR(back.objects(0).vx_cm_s(), 30, 3);
 }
 
+TEST(TrackStage, ATrackOutOfViewCoastsUntilTheHeadLooksBack) {
+  // The ball 80 cm ahead; the head looks 70 deg left for 15 frames (more
+  // than end_misses, under max_coast_s), then back.
+  for (const bool coast : {true, false}) {
+    TrackingConfig c;
+    c.coast_out_of_view = coast;
+    Feed feed(c);
+    const Truth ball{v1::BALL, {80, 0}};
+    std::uint32_t id = 0;
+    for (std::uint64_t n = 0; n < 10; ++n) id = feed.frame(n, {ball}).objects(0).id();
+    for (std::uint64_t n = 10; n < 25; ++n) feed.frame(n, {}, 70);
+    const std::uint32_t back = feed.frame(25, {ball}).objects(0).id();
+    if (coast) {
+      EXPECT_EQ(back, id) << "out of view, the track took no misses";
+    } else {
+      EXPECT_NE(back, id) << "without coasting, 15 misses end it";
+    }
+  }
+}
+
 TEST(TrackStage, StaticBallWhileTheHeadPansKeepsZeroVelocity) {
   Feed feed;
   const Eigen::Vector2d ball(90, 15);
