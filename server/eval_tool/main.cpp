@@ -19,6 +19,7 @@
 #include <optional>
 #include <tuple>
 #include <sstream>
+#include <string_view>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -30,6 +31,7 @@
 #include "eval_tool/detection_eval.hpp"
 #include "eval_tool/explain.hpp"
 #include "eval_tool/fusion_eval.hpp"
+#include "eval_tool/track_eval_main.hpp"
 #include "vision/dataset/sim_manifest.hpp"
 #include "vision/detector/detect_settings.hpp"
 #include "vision/detector/detector.hpp"
@@ -133,6 +135,7 @@ int run_fusion(const vision::DetectSettings& detect, const std::string& models, 
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "calibration") return eval::calibration_main(argc - 1, argv + 1);
+  if (argc > 1 && std::string_view(argv[1]) == "tracks") return eval::tracks_main(argc - 1, argv + 1);
   settings::Registry registry;
   vision::DetectSettings detect_settings;  // as perceptd's
   camera::Intrinsics intrinsics;
@@ -153,7 +156,7 @@ int main(int argc, char** argv) {
   std::uint32_t fusion_seed = 1, fusion_scenes = 300;
   po::options_description desc("Options");
   cli::add_standard_options(desc, standard);
-  desc.add_options()("command", po::value(&command), "detection | colour | fusion")
+  desc.add_options()("command", po::value(&command), "detection | colour | fusion | tracks | calibration")
       ("seed", po::value(&fusion_seed)->default_value(fusion_seed), "fusion: seed of the simulated scenes")
       ("scenes", po::value(&fusion_scenes)->default_value(fusion_scenes), "fusion: how many scenes to render")
       ("dataset", po::value(&dataset)->value_name("DIR"), "PASCAL VOC dataset (held out from training)")
@@ -182,7 +185,9 @@ int main(int argc, char** argv) {
                              "Usage: percept-eval detection --dataset DIR --models DIR [--classes ball,robot,goal]\n"
                              "       percept-eval colour --train DIR --dataset DIR [--kernels linear,rbf,...]\n"
                              "       percept-eval fusion [--seed N] [--scenes N] [--models DIR] [--json FILE]: range and\n"
-                             "         bearing errors of camera, IR and their fusion per distance band on simulated scenes",
+                             "         bearing errors of camera, IR and their fusion per distance band on simulated scenes\n"
+                             "       percept-eval tracks [--seed N] [--frames N] [--json FILE]  (tracks --help)\n"
+                             "       percept-eval calibration --map DIR [--json FILE]  (calibration --help)",
                              desc, standard, registry, vm, &pos)) {
     return *code;
   }

@@ -33,6 +33,7 @@ void Config::register_all(settings::Registry& r) {
   calibration.register_all(r);
   ir_mounts.register_all(r, "robot.ir_mount.");
   fusion.register_all(r, "fusion.");
+  tracking.register_all(r);
   net.register_all(r);
 }
 

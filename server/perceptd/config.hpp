@@ -12,6 +12,7 @@
 #include "live/sim_robot.hpp"
 #include "calibration/calibration_stage.hpp"
 #include "robot/ir_mounts.hpp"
+#include "tracking/tracking_config.hpp"
 #include "vision/stage/vision_stage.hpp"
 #include "settings/registry.hpp"
 
@@ -43,6 +44,7 @@ struct Config {
   calibration::CalibrationConfig calibration;
   robot::IrGeometry ir_mounts;  // robot.ir_mount.*: this robot's IR sensors S1..S5
   fusion::FusionConfig fusion;  // fusion.*
+  tracking::TrackingConfig tracking;
   net::NetConfig net;  // net.*, commands.*
 
   // Registers every field; the registry keeps pointers into this object.

@@ -20,6 +20,7 @@
 #include "perceptd/status_line.hpp"
 #include "pipeline/latest_frame.hpp"
 #include "pipeline/pipeline.hpp"
+#include "tracking/track_stage.hpp"
 #include "vision/stage/vision_stage.hpp"
 
 namespace percept::perceptd {
@@ -85,6 +86,9 @@ class Running {
                                                                   vision_->models_dir()),
                   config_.calibration.enabled);
       stages_.add(std::make_unique<fusion::FusionStage>(config_.fusion, config_.ir_mounts), config_.fusion.enabled);
+      auto t = std::make_unique<tracking::TrackStage>(config_.tracking, sources_.intrinsics(), config_.head);
+      tracking_ = t.get();
+      stages_.add(std::move(t), config_.tracking.enabled);
     }
     if (config_.net.enabled) start_network();
   }
@@ -192,6 +196,7 @@ class Running {
       const auto [counts, objects] = seen_.take();
       out += fmt::format(" detect_errors={} seen={} objects={}", vision_->errors(), counts, objects);
     }
+    if (tracking_ && config_.tracking.enabled) out += tracking::status_figures(tracking_->figures());
     return out;
   }
 
@@ -233,6 +238,7 @@ class Running {
   Sources sources_;
   pipeline::Pipeline stages_;
   vision::VisionStage* vision_ = nullptr;
+  tracking::TrackStage* tracking_ = nullptr;
   std::unique_ptr<net::Server> server_;
   std::unique_ptr<net::MetricsHttp> metrics_;
   asio::signal_set signals_;
