@@ -7,3 +7,4 @@ target_link_libraries(percept_calibration
   PUBLIC percept_pipeline percept_camera percept_settings percept_proto percept_opencv
   PRIVATE spdlog::spdlog percept_warnings)
 add_subdirectory(detected)
+add_subdirectory(ir)

@@ -7,7 +7,7 @@
 #include "fusion/frame_fusion.hpp"
 #include "fusion/fusion_stage.hpp"
 #include "ir/sharp_gp2y0a21.hpp"
-#include "link/ir_calibration.hpp"
+#include "calibration/ir/ir_curve.hpp"
 #include "render/renderer.hpp"
 #include "world/world_generator.hpp"
 
@@ -29,13 +29,13 @@ struct Seen {
 // The IR ranges the host would have: true distance -> Sharp output volts
 // -> 10-bit ADC -> the link's curve.
 fusion::IrRanges ir_through_the_link(const std::array<double, 5>& true_cm, std::uint64_t seed) {
-  const link::IrCalibration calibration;
+  const calibration::IrCalibration calibration;
   fusion::IrRanges out{};
   for (std::size_t i = 0; i < true_cm.size(); ++i) {
     sim::SharpGp2y0a21 sensor({}, seed * 5 + i);
     const double v = sensor.read_volts(0, true_cm[i]);
     const double adc = std::clamp(std::round(v / calibration.adc_ref_v * 1024.0), 0.0, 1023.0);
-    const link::IrReading r = calibration.convert(static_cast<int>(i), static_cast<std::uint16_t>(adc));
+    const calibration::IrReading r = calibration.convert(static_cast<int>(i), static_cast<std::uint16_t>(adc));
     out[i] = {r.range_cm, r.valid};
   }
   return out;

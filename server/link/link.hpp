@@ -27,7 +27,7 @@ struct IrSample {
   std::int64_t t_device_us = 0;    // the same on the device clock (unwrapped)
   Micros t_received_us = 0;        // when the report arrived
   std::array<std::uint16_t, PL_IR_CHANNELS> adc{};
-  std::array<IrReading, PL_IR_CHANNELS> ir{};
+  std::array<calibration::IrReading, PL_IR_CHANNELS> ir{};
   std::uint16_t pan_pulse_us = 0, tilt_pulse_us = 0;
   bool failsafe = false;
 };

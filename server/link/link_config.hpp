@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "link/ir_calibration.hpp"
+#include "calibration/ir/ir_curve.hpp"
 #include "link_protocol.h"
 #include "settings/registry.hpp"
 
@@ -40,7 +40,7 @@ struct LinkConfig {
   std::uint32_t reconnect_min_ms = 50;
   std::uint32_t reconnect_max_ms = 250;
   FirmwareSettings firmware;
-  IrCalibration ir;
+  calibration::IrCalibration ir;
 
   // Registers under "link.", "firmware." and "ir.".
   void register_all(settings::Registry& registry);

@@ -16,7 +16,7 @@ namespace percept::link {
 // The firmware's state at one instant.
 struct SensorState {
   Micros t_host_us = 0;
-  std::array<IrReading, PL_IR_CHANNELS> ir{};
+  std::array<calibration::IrReading, PL_IR_CHANNELS> ir{};
   double pan_pulse_us = 0, tilt_pulse_us = 0;
   bool failsafe = false;
 };

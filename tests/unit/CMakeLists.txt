@@ -10,7 +10,7 @@ add_executable(percept_unit_tests
   link_protocol_test.cpp
   firmware_logic_test.cpp
   clock_sync_test.cpp
-  ir_calibration_test.cpp
+  ir_curve_test.cpp
   camera_model_test.cpp
   render_test.cpp
   world_test.cpp

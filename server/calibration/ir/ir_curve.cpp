@@ -1,6 +1,6 @@
-#include "link/ir_calibration.hpp"
+#include "calibration/ir/ir_curve.hpp"
 
-namespace percept::link {
+namespace percept::calibration {
 
 IrReading IrCalibration::convert(int sensor, std::uint16_t adc) const {
   const IrCurve& c = sensors.at(static_cast<std::size_t>(sensor));
@@ -27,4 +27,4 @@ void IrCalibration::register_all(settings::Registry& r, const std::string& prefi
   }
 }
 
-}  // namespace percept::link
+}  // namespace percept::calibration

@@ -9,7 +9,7 @@
 
 #include "settings/registry.hpp"
 
-namespace percept::link {
+namespace percept::calibration {
 
 struct IrCurve {
   double a_v_cm = 21.0;
@@ -31,4 +31,4 @@ struct IrCalibration {
   void register_all(settings::Registry& registry, const std::string& prefix);
 };
 
-}  // namespace percept::link
+}  // namespace percept::calibration

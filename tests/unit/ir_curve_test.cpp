@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "ir/sharp_gp2y0a21.hpp"
-#include "link/ir_calibration.hpp"
+#include "calibration/ir/ir_curve.hpp"
 
 namespace percept {
 namespace {
@@ -13,7 +13,7 @@ std::uint16_t adc_of(double volts) { return static_cast<std::uint16_t>(std::lrou
 
 TEST(IrCalibration, InvertsTheSensorModelOverItsRange) {
   const sim::SharpGp2y0a21 model;
-  const link::IrCalibration cal;
+  const calibration::IrCalibration cal;
   for (double d = 10; d <= 80; d += 5) {
     const auto r = cal.convert(0, adc_of(model.ideal_volts(d)));
     EXPECT_TRUE(r.valid) << d;
@@ -25,7 +25,7 @@ TEST(IrCalibration, InvertsTheSensorModelOverItsRange) {
 
 TEST(IrCalibration, OutsideTheRangeIsInvalid) {
   const sim::SharpGp2y0a21 model;
-  const link::IrCalibration cal;
+  const calibration::IrCalibration cal;
   EXPECT_FALSE(cal.convert(0, adc_of(model.ideal_volts(120))).valid);
   EXPECT_FALSE(cal.convert(0, adc_of(model.ideal_volts(8.5))).valid);
   EXPECT_FALSE(cal.convert(0, 0).valid);
