@@ -202,6 +202,7 @@ double trainauto_mean_abs_error(const Samples& s, int folds, std::uint64_t seed)
       y.at<float>(static_cast<int>(i)) = static_cast<float>(train.y[i]);
     }
     auto svm = make_svm();
+    svm->setP(0.1);  // trainAuto checks the parameters before it searches its grids (p among them)
     svm->trainAuto(cv::ml::TrainData::create(x, cv::ml::ROW_SAMPLE, y));
     return [svm](const std::vector<double>& row) { return static_cast<double>(svm->predict(to_mat(row))); };
   });
