@@ -78,19 +78,25 @@ class RateMeter {
 class Running {
  public:
   explicit Running(const Config& config) : config_(config), sources_(config), signals_(io_, SIGINT, SIGTERM) {
-    if (sources_.camera()) {
-      auto v = std::make_unique<vision::VisionStage>(config_.vision, sources_.intrinsics(), config_.head);
-      vision_ = v.get();
-      stages_.add(std::move(v), config_.vision.enabled);
-      stages_.add(std::make_unique<calibration::CalibrationStage>(config_.calibration, config_.camera, config_.head,
-                                                                  vision_->models_dir()),
-                  config_.calibration.enabled);
-      stages_.add(std::make_unique<fusion::FusionStage>(config_.fusion, config_.ir_mounts), config_.fusion.enabled);
-      auto t = std::make_unique<tracking::TrackStage>(config_.tracking, sources_.intrinsics(), config_.head);
-      tracking_ = t.get();
-      stages_.add(std::move(t), config_.tracking.enabled);
-    }
+    if (sources_.camera()) add_stages();
     if (config_.net.enabled) start_network();
+  }
+
+  // detect -> calibrate -> fuse -> track (docs/pipeline.md).
+  void add_stages() {
+    auto v = std::make_unique<vision::VisionStage>(config_.vision, sources_.intrinsics(), config_.head);
+    vision_ = v.get();
+    stages_.add(std::move(v), config_.vision.enabled);
+    auto c = std::make_unique<calibration::CalibrationStage>(config_.calibration, config_.camera, config_.head,
+                                                             vision_->models_dir());
+    calibration_ = c.get();
+    stages_.add(std::move(c), config_.calibration.enabled);
+    auto f = std::make_unique<fusion::FusionStage>(config_.fusion, config_.ir_mounts);
+    fusion_ = f.get();
+    stages_.add(std::move(f), config_.fusion.enabled);
+    auto t = std::make_unique<tracking::TrackStage>(config_.tracking, sources_.intrinsics(), config_.head);
+    tracking_ = t.get();
+    stages_.add(std::move(t), config_.tracking.enabled);
   }
 
   RunStats run(double duration_s) {
@@ -196,6 +202,11 @@ class Running {
       const auto [counts, objects] = seen_.take();
       out += fmt::format(" detect_errors={} seen={} objects={}", vision_->errors(), counts, objects);
     }
+    if (calibration_ && config_.calibration.enabled) out += fmt::format(" unplaced={}", calibration_->unplaced());
+    if (fusion_ && config_.fusion.enabled) {
+      const auto f = fusion_->counts();
+      out += fmt::format(" fused={} fused_ir={} ir_obstacles={} fusion_bad={}", f.objects, f.with_ir, f.ir_obstacles, f.bad_inputs);
+    }
     if (tracking_ && config_.tracking.enabled) out += tracking::status_figures(tracking_->figures());
     return out;
   }
@@ -238,6 +249,8 @@ class Running {
   Sources sources_;
   pipeline::Pipeline stages_;
   vision::VisionStage* vision_ = nullptr;
+  calibration::CalibrationStage* calibration_ = nullptr;
+  fusion::FusionStage* fusion_ = nullptr;
   tracking::TrackStage* tracking_ = nullptr;
   std::unique_ptr<net::Server> server_;
   std::unique_ptr<net::MetricsHttp> metrics_;
