@@ -12,7 +12,8 @@ void CalibrationConfig::register_all(settings::Registry& r) {
                "hybrid: the head's geometric model plus the learned correction of its error (the most accurate, "
                "docs/calibration.md); svr: the paper's two regression SVMs; geometric: the head model alone");
   r.add("calibration.model", &model,
-        "calibration model folder inside vision.models_dir (percept-train calibration writes it); objects of "
+        "calibration model folder inside vision.models_dir, or an absolute path (percept-train calibration writes "
+        "it); objects of "
         "other classes than it was trained on get the geometric place");
   r.add("calibration.bias_correction", &bias_correction,
         "svr: add the mean angle error of the training's cross-validation (seed 000, section 5.1)");

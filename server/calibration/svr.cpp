@@ -202,8 +202,13 @@ double trainauto_mean_abs_error(const Samples& s, int folds, std::uint64_t seed)
       y.at<float>(static_cast<int>(i)) = static_cast<float>(train.y[i]);
     }
     auto svm = make_svm();
-    svm->setP(0.1);  // trainAuto checks the parameters before it searches its grids (p among them)
-    svm->trainAuto(cv::ml::TrainData::create(x, cv::ml::ROW_SAMPLE, y));
+    // Its default C and gamma grids; epsilon held at 0.1 target units (its
+    // default p grid reaches 100, where no support vector is left and
+    // OpenCV 4.6 asserts instead of skipping the cell).
+    svm->setP(0.1);
+    using G = cv::ml::SVM;
+    svm->trainAuto(cv::ml::TrainData::create(x, cv::ml::ROW_SAMPLE, y), 10, G::getDefaultGrid(G::C),
+                   G::getDefaultGrid(G::GAMMA), cv::ml::ParamGrid(0.1, 0.1, 0));
     return [svm](const std::vector<double>& row) { return static_cast<double>(svm->predict(to_mat(row))); };
   });
   return mean_abs(pred, s.y);

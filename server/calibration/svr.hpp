@@ -70,9 +70,9 @@ struct CrossValidation {
 CrossValidation cross_validate(const Samples& samples, const SvrGrid& grid, std::uint64_t seed,
                                const std::function<void(std::size_t done, std::size_t total)>& progress = {});
 
-// OpenCV's own trainAuto over its default grids (raw features, as a user of
-// it would call it), cross-validated on the same folds: the comparison the
-// grid above is chosen against.
+// OpenCV's own trainAuto over its default C and gamma grids (raw features,
+// as a user of it would call it; epsilon 0.1), cross-validated on the same
+// folds: the comparison the grid above is chosen against.
 double trainauto_mean_abs_error(const Samples& samples, int folds, std::uint64_t seed);
 
 }  // namespace percept::calibration

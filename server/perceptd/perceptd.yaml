@@ -235,7 +235,7 @@ calibration:
   enabled: true
   # hybrid: the head's geometric model plus the learned correction of its error (the most accurate, docs/calibration.md); svr: the paper's two regression SVMs; geometric: the head model alone (hybrid|svr|geometric) [string, default hybrid]
   method: hybrid
-  # calibration model folder inside vision.models_dir (percept-train calibration writes it); objects of other classes than it was trained on get the geometric place [string, default calibration]
+  # calibration model folder inside vision.models_dir, or an absolute path (percept-train calibration writes it); objects of other classes than it was trained on get the geometric place [string, default calibration]
   model: calibration
   # svr: add the mean angle error of the training's cross-validation (seed 000, section 5.1) [boolean, default false]
   bias_correction: false
