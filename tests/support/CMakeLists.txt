@@ -29,11 +29,9 @@ target_include_directories(percept_net_probe PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(percept_net_probe PUBLIC percept_proto percept_delimited PRIVATE percept_warnings)
 
 # The fusion oracle: fuzzylite (a separate program, GPL-3, never linked) on
-# tests/oracle/fusion_rules.fll (fusion_oracle_test, fusion_bench).
-find_program(PERCEPT_FUZZYLITE fuzzylite)
-if(NOT PERCEPT_FUZZYLITE)
-  set(PERCEPT_FUZZYLITE "")
-endif()
+# tests/oracle/fusion_rules.fll (fusion_oracle_test, fusion_bench). Required,
+# as guile is: a test that skipped without it would hide a missing install.
+find_program(PERCEPT_FUZZYLITE fuzzylite REQUIRED)
 add_library(percept_fuzzylite_oracle STATIC fuzzylite_oracle.cpp)
 target_include_directories(percept_fuzzylite_oracle PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(percept_fuzzylite_oracle PRIVATE PERCEPT_FUZZYLITE="${PERCEPT_FUZZYLITE}"

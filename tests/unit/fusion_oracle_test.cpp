@@ -47,7 +47,6 @@ void expect_agrees(const FusedValue& mine, double oracle, const OracleRow& row, 
 }
 
 TEST(FusionOracle, AgreesWithFuzzyliteOverAGrid) {
-  if (testsupport::fuzzylite_program().empty()) GTEST_SKIP() << "no fuzzylite program (scripts/bootstrap installs it)";
   const auto dir = std::filesystem::temp_directory_path() / ("fusion_oracle_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string in = (dir / "in.fld").string(), out = (dir / "out.fld").string();
