@@ -16,6 +16,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "camera/head_geometry.hpp"
 #include "tool/commands.hpp"
 #include "tool/truth_writer.hpp"
 
@@ -32,7 +33,17 @@ struct GridPoint {
 // The map's rows, one per placement seen whole at a tilt, in grid order;
 // each tilt's placements are rendered in parallel (settings: threads), each
 // from its own seed, so the files do not depend on the number of threads.
+// Whether the ball's centre (robot frame) projects inside the image: one
+// that does not is not seen whole, whatever the render's noise.
+bool centre_in_view(const camera::CameraModel& camera, const camera::HeadGeometry& head, double tilt_deg,
+                    const Eigen::Vector3d& centre) {
+  const auto px = camera::robot_to_pixel(camera, head.camera_in_robot(0, tilt_deg), centre);
+  const auto& k = camera.intrinsics();
+  return px && px->x() >= 0 && px->y() >= 0 && px->x() <= k.width_px - 1 && px->y() <= k.height_px - 1;
+}
+
 int write_map(const SimSettings& s, const CommandOptions& o, const std::string& name, const std::vector<GridPoint>& grid) {
+  const camera::CameraModel camera(s.intrinsics());
   const fs::path root(o.out);
   if (o.images) fs::create_directories(root / name);
   std::ofstream csv(root / (name + ".csv"));
@@ -56,7 +67,9 @@ int write_map(const SimSettings& s, const CommandOptions& o, const std::string& 
         w.self.pan_deg = 0;
         w.self.tilt_deg = tilt;
         const double a = g.angle_deg * M_PI / 180;
-        const Eigen::Vector3d p = robot_to_world(w.self.pose, {g.dist_cm * std::cos(a), g.dist_cm * std::sin(a), 0});
+        const Eigen::Vector3d at(g.dist_cm * std::cos(a), g.dist_cm * std::sin(a), s.field.ball_radius_cm);
+        if (!centre_in_view(camera, s.head, tilt, at)) continue;  // cannot be seen whole: no need to render it
+        const Eigen::Vector3d p = robot_to_world(w.self.pose, {at.x(), at.y(), 0});
         w.ball.pos_cm = {p.x(), p.y()};
         const RenderedFrame f = renderer.render(w, opt, static_cast<std::uint64_t>(s.seed) * 7919 + n + static_cast<std::uint64_t>(k));
         const ObjectTruth* ball = nullptr;
