@@ -5,6 +5,6 @@ add_library(percept_calibration STATIC geometric.cpp svr.cpp placement.cpp model
 target_include_directories(percept_calibration PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(percept_calibration
   PUBLIC percept_pipeline percept_camera percept_settings percept_proto percept_opencv
-  PRIVATE spdlog::spdlog percept_warnings)
+  PRIVATE percept_haar spdlog::spdlog percept_warnings)
 add_subdirectory(detected)
 add_subdirectory(ir)

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "vision/haar/model_file.hpp"
+
 namespace percept::calibration {
 
 namespace fs = std::filesystem;
@@ -68,28 +70,24 @@ CalibrationModel read_model(const cv::FileStorage& in, const std::string& path) 
 
 }  // namespace
 
+// Through the detector's model-file reader: OpenCV's YAML parser never sees
+// the file as it is (it loops or throws on some malformed text).
 CalibrationModel CalibrationModel::load(const std::string& dir) {
   const std::string path = (fs::path(dir) / "calibration.yml.gz").string();
   if (!fs::exists(path)) throw std::runtime_error(path + ": no such file (percept-train calibration writes it)");
-  cv::FileStorage in;
-  try {
-    in.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path + ": not a calibration file (" + e.msg + ")");
-  }
-  if (!in.isOpened()) throw std::runtime_error(path + ": cannot read");
-  return read_model(in, path);
+  CalibrationModel m;
+  vision::read_model_file(path, "calibration model", [&](const cv::FileStorage& in, const std::string& origin) {
+    m = read_model(in, origin);
+  });
+  return m;
 }
 
 CalibrationModel CalibrationModel::load_text(const std::string& text, const std::string& origin) {
-  cv::FileStorage in;
-  try {
-    in.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(origin + ": not a calibration file (" + e.msg + ")");
-  }
-  if (!in.isOpened()) throw std::runtime_error(origin + ": not a calibration file");
-  return read_model(in, origin);
+  CalibrationModel m;
+  vision::read_model_text(text, origin, "calibration model", [&](const cv::FileStorage& in, const std::string& named) {
+    m = read_model(in, named);
+  });
+  return m;
 }
 
 }  // namespace percept::calibration

@@ -6,6 +6,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "vision/haar/svm_nodes.hpp"
+
 namespace percept::calibration {
 
 namespace {
@@ -153,6 +155,8 @@ Svr Svr::read(const cv::FileNode& node, const std::string& what) {
   }
   node["epsilon"] >> out.params_.epsilon;
   if (node["svm"].empty()) return out;  // a constant: the target's mean
+  // OpenCV's reader trusts the file's counts (it allocates what they say).
+  vision::check_svm_nodes(node["svm"], static_cast<int>(out.mean_.size()), what, true);
   out.svm_ = make_svm();
   out.svm_->read(node["svm"]);
   if (!out.svm_->isTrained() || out.svm_->getVarCount() != static_cast<int>(out.mean_.size())) {

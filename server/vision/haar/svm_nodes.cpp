@@ -23,7 +23,7 @@ void check_matrix_nodes(const cv::FileNode& root, const std::string& origin) {
   }
 }
 
-void check_svm_nodes(const cv::FileNode& root, int var_count, const std::string& origin) {
+void check_svm_nodes(const cv::FileNode& root, int var_count, const std::string& origin, bool regression) {
   const auto fail = [&](const std::string& why) { return std::runtime_error(origin + ": " + why); };
   if (!root.isMap()) throw fail("not an SVM");
   check_matrix_nodes(root, origin);
@@ -40,7 +40,10 @@ void check_svm_nodes(const cv::FileNode& root, int var_count, const std::string&
     throw fail("an SVM of " + std::to_string(static_cast<int>(root["var_count"])) + " features where " +
                std::to_string(var_count) + " are read");
   }
-  const int classes = count("class_count", 2, kMaxSvmClasses);
+  const int functions = regression ? 1 : [&] {
+    const int classes = count("class_count", 2, kMaxSvmClasses);
+    return classes * (classes - 1) / 2;
+  }();
   const int total = count("sv_total", 1, kMaxSupportVectors);
   // A list of n numbers (a single number stands for a list of one).
   const auto numbers = [&](const cv::FileNode& n, int size, const std::string& what) {
@@ -55,8 +58,8 @@ void check_svm_nodes(const cv::FileNode& root, int var_count, const std::string&
   if (!sv.isSeq() || static_cast<int>(sv.size()) != total) throw fail("support_vectors is not a list of sv_total vectors");
   for (const auto& v : sv) numbers(v, var_count, "a support vector");
   const cv::FileNode df = root["decision_functions"];
-  if (!df.isSeq() || static_cast<int>(df.size()) != classes * (classes - 1) / 2) {
-    throw fail("decision_functions is not one for each pair of classes");
+  if (!df.isSeq() || static_cast<int>(df.size()) != functions) {
+    throw fail(regression ? "decision_functions is not one function" : "decision_functions is not one for each pair of classes");
   }
   for (const auto& f : df) {
     if (!f.isMap()) throw fail("a decision function is not a map");

@@ -26,7 +26,9 @@ void check_matrix_nodes(const cv::FileNode& root, const std::string& origin);
 // that a broken file cannot make the reader allocate without bound or
 // read past what it holds (cv::ml::SVM::predict reads support vectors by
 // those indices).
+// A regression SVM (`regression`: an EPS_SVR or NU_SVR) has no class_count
+// and one decision function.
 constexpr int kMaxSvmClasses = 16, kMaxSupportVectors = 200'000;
-void check_svm_nodes(const cv::FileNode& root, int var_count, const std::string& origin);
+void check_svm_nodes(const cv::FileNode& root, int var_count, const std::string& origin, bool regression = false);
 
 }  // namespace percept::vision
