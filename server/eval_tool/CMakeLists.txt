@@ -12,13 +12,13 @@ target_link_libraries(percept_eval_calibration PUBLIC percept_calibration PRIVAT
 add_library(percept_fusion_eval STATIC fusion_eval.cpp fusion_report.cpp)
 target_include_directories(percept_fusion_eval PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(percept_fusion_eval PUBLIC percept_fusion percept_vision_stage percept_calibration percept_robot percept_camera
-                      PRIVATE percept_render percept_world percept_ir_model percept_ir_curve spdlog::spdlog percept_warnings)
+                      PRIVATE percept_eval_scoring percept_render percept_world percept_ir_model percept_ir_curve spdlog::spdlog percept_warnings)
 
 # The track stage on a simulated run: detect -> calibrate -> track against the truth.
 add_library(percept_eval_tracks STATIC track_eval.cpp track_eval_scenario.cpp track_eval_report.cpp)
 target_include_directories(percept_eval_tracks PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(percept_eval_tracks PUBLIC percept_vision_stage percept_calibration percept_tracking percept_pipeline
-                      percept_render percept_world PRIVATE spdlog::spdlog percept_warnings)
+                      percept_render percept_world PRIVATE percept_eval_scoring spdlog::spdlog percept_warnings)
 
 add_executable(percept-eval main.cpp colour_eval.cpp calibration_command.cpp track_eval_main.cpp)
 target_link_libraries(percept-eval PRIVATE percept_fusion_eval percept_eval_tracks percept_eval_scoring percept_detector percept_colour percept_dataset percept_camera percept_cli

@@ -8,8 +8,8 @@
 namespace percept::eval {
 
 double iou(const cv::Rect& a, const cv::Rect& b) {
-  const double i = (a & b).area();
-  return i / (a.area() + b.area() - i);
+  const double i = (a & b).area(), uni = a.area() + b.area() - i;
+  return uni > 0 ? i / uni : 0.0;  // two empty boxes overlap not at all
 }
 
 namespace {

@@ -27,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include "eval_tool/box_overlap.hpp"
 #include "vision/dataset/voc.hpp"
 #include "vision/detector/detector.hpp"
 
@@ -64,7 +65,6 @@ constexpr double kOnHidden = 0.7;
 void score(const vision::ModelInfo& m, const std::vector<vision::VocObject>& truth,
            const std::vector<vision::Detection>& detections, const vision::ModelStats& stats, Tally& t);
 
-double iou(const cv::Rect& a, const cv::Rect& b);
 
 // The last image's errors, by kind: "miss", "false_alarm", "wrong_team".
 struct ErrorBoxes {

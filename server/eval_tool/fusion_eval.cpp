@@ -4,6 +4,7 @@
 #include <optional>
 #include <random>
 
+#include "eval_tool/box_overlap.hpp"
 #include "fusion/frame_fusion.hpp"
 #include "fusion/fusion_stage.hpp"
 #include "ir/sharp_gp2y0a21.hpp"
@@ -53,12 +54,6 @@ void ball_in_a_beam(sim::World& w, const robot::IrGeometry& mounts, std::mt19937
   const Eigen::Vector3d in_world = sim::robot_to_world(w.self.pose, p);
   w.ball.pos_cm = {in_world.x(), in_world.y()};
   w.ball.vel_cm_s = {0, 0};
-}
-
-double iou(const cv::Rect& a, const v1::PixelBox& b) {
-  const cv::Rect r(b.x_px(), b.y_px(), b.width_px(), b.height_px());
-  const double inter = (a & r).area(), uni = a.area() + r.area() - inter;
-  return uni > 0 ? inter / uni : 0;
 }
 
 bool same_kind(sim::Kind truth, v1::ObjectKind found) {
@@ -125,7 +120,7 @@ std::optional<int> camera_match(const Scene& s, int object, sim::Kind kind) {
   double best_iou = 0.3;
   for (int j = 0; j < s.camera_only.objects_size(); ++j) {
     const v1::Object& o = s.camera_only.objects(j);
-    const double v = iou(t->box, o.box());
+    const double v = iou(t->box, cv::Rect(o.box().x_px(), o.box().y_px(), o.box().width_px(), o.box().height_px()));
     if (same_kind(kind, o.kind()) && placed(o) && v >= best_iou) {
       best = j;
       best_iou = v;

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "eval_tool/box_overlap.hpp"
 #include "eval_tool/track_eval_scenario.hpp"
 #include "render/renderer.hpp"
 
@@ -32,11 +33,6 @@ bool same_class(v1::ObjectKind k, sim::Kind truth) {
   if (k == v1::BALL) return truth == sim::Kind::kBall;
   if (k == v1::GOAL) return truth == sim::Kind::kGoal;
   return sim::is_robot(truth) || truth == sim::Kind::kObstacle;
-}
-
-double iou(const cv::Rect& a, const cv::Rect& b) {
-  const double inter = (a & b).area();
-  return inter > 0 ? inter / (a.area() + b.area() - inter) : 0.0;
 }
 
 // For each truth object (by index in the scene), the detection it matched:
