@@ -133,8 +133,12 @@ int calibration_main(int argc, const char* const* argv) {
     const calibration::Calibrator c(calibration::GeometricModel(seeing.intrinsics, seeing.head),
                                     calibration::CalibrationModel::load(
                                         (fs::path(vision::find_models_dir(seeing.models_dir)) / model).string()));
-    const auto seen_angles = calibration::detect_placements(angles, map, seeing, cls, "detect evaluation");
-    const auto seen_distances = calibration::detect_placements(distances, map, seeing, cls, "detect distance");
+    const vision::Detector detector = seeing.detector(cls);  // read once for both maps
+    const auto options = seeing.detect.options();
+    const auto seen_angles =
+        calibration::detect_placements(angles, map, detector, options, seeing.head, cls, "detect evaluation");
+    const auto seen_distances =
+        calibration::detect_placements(distances, map, detector, options, seeing.head, cls, "detect distance");
     std::printf("end to end: the detector found %zu of %zu (evaluation) and %zu of %zu (distance) placements\n",
                 seen_angles.found.size(), angles.size(), seen_distances.found.size(), distances.size());
     const auto detected = score(seen_angles.found, seen_distances.found, c, cls);
