@@ -30,6 +30,7 @@
 #include "eval_tool/colour_eval.hpp"
 #include "eval_tool/detection_eval.hpp"
 #include "eval_tool/explain.hpp"
+#include "eval_tool/free_space_command.hpp"
 #include "eval_tool/fusion_eval.hpp"
 #include "eval_tool/track_eval_main.hpp"
 #include "vision/dataset/sim_manifest.hpp"
@@ -136,6 +137,7 @@ int run_fusion(const vision::DetectSettings& detect, const std::string& models, 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "calibration") return eval::calibration_main(argc - 1, argv + 1);
   if (argc > 1 && std::string_view(argv[1]) == "tracks") return eval::tracks_main(argc - 1, argv + 1);
+  if (argc > 1 && std::string_view(argv[1]) == "free-space") return eval::free_space_main(argc - 1, argv + 1);
   settings::Registry registry;
   vision::DetectSettings detect_settings;  // as perceptd's
   camera::Intrinsics intrinsics;
@@ -156,7 +158,7 @@ int main(int argc, char** argv) {
   std::uint32_t fusion_seed = 1, fusion_scenes = 300;
   po::options_description desc("Options");
   cli::add_standard_options(desc, standard);
-  desc.add_options()("command", po::value(&command), "detection | colour | fusion | tracks | calibration")
+  desc.add_options()("command", po::value(&command), "detection | colour | fusion | tracks | calibration | free-space")
       ("seed", po::value(&fusion_seed)->default_value(fusion_seed), "fusion: seed of the simulated scenes")
       ("scenes", po::value(&fusion_scenes)->default_value(fusion_scenes), "fusion: how many scenes to render")
       ("dataset", po::value(&dataset)->value_name("DIR"), "PASCAL VOC dataset (held out from training)")

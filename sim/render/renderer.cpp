@@ -133,7 +133,7 @@ Eigen::Isometry3d Renderer::camera_in_world(const World& world) const {
 }
 
 void Renderer::shade_rows(int r0, int r1, const World& world, const Scene& scene, const Eigen::Isometry3d& w_T_c,
-                          const RenderOptions& opt, cv::Mat& radiance, cv::Mat& ids, cv::Mat& marker) const {
+                          const RenderOptions& opt, cv::Mat& radiance, RenderedFrame& frame) const {
   const int w = camera_.intrinsics().width_px;
   const Eigen::Matrix3f R = w_T_c.linear().cast<float>();
   const Eigen::Vector3d o = w_T_c.translation();
@@ -162,8 +162,9 @@ void Renderer::shade_rows(int r0, int r1, const World& world, const Scene& scene
       if (r >= boxes[i].y && r < boxes[i].y + boxes[i].height) row_bodies.push_back(i);
     }
     auto* out = radiance.ptr<cv::Vec3f>(r);
-    auto* id = ids.ptr<std::int16_t>(r);
-    auto* on_marker = marker.ptr<std::uint8_t>(r);
+    auto* id = frame.ids.ptr<std::int16_t>(r);
+    auto* on_marker = frame.marker.ptr<std::uint8_t>(r);
+    auto* on_floor = frame.floor.ptr<std::uint8_t>(r);
     const cv::Vec3f* ray = &rays_[static_cast<std::size_t>(r) * w];
     for (int c = 0; c < w; ++c) {
       const Eigen::Vector3f dc(ray[c][0], ray[c][1], ray[c][2]);
@@ -199,6 +200,7 @@ void Renderer::shade_rows(int r0, int r1, const World& world, const Scene& scene
       cv::Vec3f col;
       id[c] = -1;
       on_marker[c] = 0;
+      on_floor[c] = 0;
       if (body >= 0) {
         const Body& b = scene.bodies[static_cast<std::size_t>(body)];
         const Eigen::Vector3d p = o + best * d;
@@ -225,6 +227,7 @@ void Renderer::shade_rows(int r0, int r1, const World& world, const Scene& scene
       } else if (best < kInf && std::fabs(o.x() + best * d.x()) < room_x && std::fabs(o.y() + best * d.y()) < room_y) {
         const Eigen::Vector3d p = o + best * d;
         col = floor_.at(p.x(), p.y());
+        on_floor[c] = std::fabs(p.x()) < X && std::fabs(p.y()) < Y;
         float shade = 1.0f;
         for (const auto& k : casters) {
           const double dx = p.x() - k.x, dy = p.y() - k.y;
@@ -256,12 +259,13 @@ RenderedFrame Renderer::render(const World& world, const RenderOptions& opt, std
   RenderedFrame out;
   out.ids.create(k.height_px, k.width_px, CV_16S);
   out.marker.create(k.height_px, k.width_px, CV_8U);
+  out.floor.create(k.height_px, k.width_px, CV_8U);
   if (opt.threads > 1) {
     cv::parallel_for_(cv::Range(0, k.height_px), [&](const cv::Range& rows) {
-      shade_rows(rows.start, rows.end, world, scene, w_T_c, opt, radiance, out.ids, out.marker);
+      shade_rows(rows.start, rows.end, world, scene, w_T_c, opt, radiance, out);
     }, opt.threads);
   } else {
-    shade_rows(0, k.height_px, world, scene, w_T_c, opt, radiance, out.ids, out.marker);
+    shade_rows(0, k.height_px, world, scene, w_T_c, opt, radiance, out);
   }
   out.pan_deg = world.self.pan_deg;
   out.tilt_deg = world.self.tilt_deg;

@@ -55,6 +55,7 @@ struct RenderedFrame {
   cv::Mat image;  // CV_8UC3, BGR
   cv::Mat ids;    // CV_16S, object index per pixel or -1
   cv::Mat marker; // CV_8U, 1 where a robot's team marker shows, else 0
+  cv::Mat floor;  // CV_8U, 1 where the carpet inside the walls shows (lines included), else 0
   std::vector<ObjectTruth> objects;  // every ground-truth object with at least one visible pixel
   double pan_deg = 0, tilt_deg = 0;
   std::array<double, 5> ir_cm{};
@@ -77,7 +78,7 @@ class Renderer {
 
  private:
   void shade_rows(int r0, int r1, const World& world, const Scene& scene, const Eigen::Isometry3d& w_T_c,
-                  const RenderOptions& opt, cv::Mat& radiance, cv::Mat& ids, cv::Mat& marker) const;
+                  const RenderOptions& opt, cv::Mat& radiance, RenderedFrame& out) const;
 
   camera::CameraModel camera_;
   camera::HeadGeometry head_;

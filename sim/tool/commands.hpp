@@ -19,11 +19,13 @@ struct CommandOptions {
   double duration_s = 0;  // 0: the scenario's
   bool images = true;
   bool random = false;  // frame: a random world instead of the demo one
+  std::string sequence;  // clear-floor: "", "ramp" or "step" of the light
 };
 
 int run_dataset(const SimSettings& s, const CommandOptions& o);
 int run_calibration_map(const SimSettings& s, const CommandOptions& o);
 int run_video(const SimSettings& s, const CommandOptions& o);
 int run_frame(const SimSettings& s, const CommandOptions& o);
+int run_clear_floor(const SimSettings& s, const CommandOptions& o);
 
 }  // namespace percept::sim

@@ -21,6 +21,7 @@ int run_dataset(const SimSettings& s, const CommandOptions& o) {
   fs::create_directories(root / "Annotations");
   fs::create_directories(root / "ImageSets" / "Main");
   const Renderer renderer = s.renderer();
+  const grid::CellGrid cells = s.free_space_grid();
   std::ofstream manifest(root / "manifest.jsonl"), list(root / "ImageSets" / "Main" / "all.txt");
   const std::uint32_t batch = std::max<std::uint32_t>(1, s.threads) * 4;
   std::vector<std::string> lines(batch), names(batch);
@@ -42,7 +43,9 @@ int run_dataset(const SimSettings& s, const CommandOptions& o) {
         names[static_cast<std::size_t>(k)] = name;
         cv::imwrite((root / "JPEGImages" / (std::string(name) + ".png")).string(), f.image);
         std::ofstream(root / "Annotations" / (std::string(name) + ".xml")) << voc_xml("JPEGImages", std::string(name) + ".png", f);
-        lines[static_cast<std::size_t>(k)] = manifest_line(std::string("JPEGImages/") + name + ".png", opt.lux, seed, w, f);
+        const FloorCellTruth floor = floor_cell_truth(renderer, w, f, cells);
+        lines[static_cast<std::size_t>(k)] =
+            manifest_line(std::string("JPEGImages/") + name + ".png", opt.lux, seed, w, f, &floor);
       }
     }, static_cast<int>(std::max<std::uint32_t>(1, s.threads)));
     for (std::uint32_t k = 0; k < n; ++k) {

@@ -3,6 +3,7 @@
 //   percept-sim calibration-map --out DIR [--tilts 20,35,50,65] [--no-images]
 //   percept-sim video --out DIR|FILE.avi [--scenario FILE] [--fps F] [--duration S]
 //   percept-sim frame --out FILE.png [--lux L] [--random]
+//   percept-sim clear-floor --out DIR [--tilts ...] [--count N] [--lux ...] [--sequence ramp|step]
 
 #include <iostream>
 #include <sstream>
@@ -36,13 +37,15 @@ int main(int argc, char** argv) {
   po::options_description desc("Options");
   percept::cli::add_standard_options(desc, standard);
   desc.add_options()
-      ("command", po::value(&command), "dataset | calibration-map | video | frame")
+      ("command", po::value(&command), "dataset | calibration-map | video | frame | clear-floor")
       ("out,o", po::value(&o.out)->value_name("PATH"), "output folder (video: or a file ending in .avi)")
-      ("count", po::value(&o.count)->default_value(600), "dataset: number of images")
+      ("count", po::value(&o.count)->default_value(600), "dataset: number of images; clear-floor: images per tilt")
       ("lux", po::value(&lux)->default_value(lux), "dataset: illumination levels, cycled")
       ("goal-views", po::value(&o.goal_views)->default_value(0.0),
        "dataset: share 0..1 of images whose camera faces a goal (0: goals only where the random pose shows them)")
-      ("tilts", po::value(&tilts)->default_value(tilts), "calibration-map: head tilts in degrees")
+      ("tilts", po::value(&tilts)->default_value(tilts), "calibration-map, clear-floor: head tilts in degrees")
+      ("sequence", po::value(&o.sequence)->value_name("ramp|step"),
+       "clear-floor: one view per tilt whose light goes from the first --lux to the last, slowly or in one step")
       ("no-images", "calibration-map: the tables only")
       ("random", "frame: the random world of --set seed=N instead of the demo world")
       ("scenario", po::value(&o.scenario)->value_name("FILE"), "video: scenario YAML (default: the built-in one)")
@@ -54,7 +57,8 @@ int main(int argc, char** argv) {
   pos.add("command", 1);
   if (auto code = percept::cli::parse(argc, argv, "percept-sim",
                                       "Renders the simulated world: a labelled dataset (PASCAL VOC + manifest),\n"
-                                      "the paper's calibration map, a scenario as a video, or one frame.\n"
+                                      "the paper's calibration map, a scenario as a video, one frame, or\n"
+                                      "images of clear floor for the free-space floor model.\n"
                                       "Usage: percept-sim COMMAND --out PATH [options]",
                                       desc, standard, registry, vm, &pos)) {
     return *code;
@@ -70,7 +74,8 @@ int main(int argc, char** argv) {
     if (command == "calibration-map") return run_calibration_map(settings, o);
     if (command == "video") return run_video(settings, o);
     if (command == "frame") return run_frame(settings, o);
-    std::cerr << "percept-sim: unknown command '" << command << "' (dataset | calibration-map | video | frame)\n";
+    if (command == "clear-floor") return run_clear_floor(settings, o);
+    std::cerr << "percept-sim: unknown command '" << command << "' (dataset | calibration-map | video | frame | clear-floor)\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "percept-sim: " << e.what() << "\n";

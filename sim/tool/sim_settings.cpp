@@ -10,6 +10,8 @@ void SimSettings::register_all(settings::Registry& r) {
   field.register_all(r, "field.");
   render.register_all(r, "render.");
   ir.register_all(r, "ir_mount.");
+  r.add("truth.free_space_rows", &free_space_rows, "rows of the grid the free-space truth is given on");
+  r.add("truth.free_space_cols", &free_space_cols, "columns of the grid the free-space truth is given on");
   r.add("threads", &threads, "rendering threads (dataset and calibration-map images rendered at once)");
   r.add("seed", &seed, "seed of everything random");
 }
@@ -18,6 +20,11 @@ Renderer SimSettings::renderer() const {
   Renderer r(intrinsics(), head, field, seed);
   r.ir = ir;
   return r;
+}
+
+grid::CellGrid SimSettings::free_space_grid() const {
+  return grid::CellGrid(static_cast<int>(free_space_rows), static_cast<int>(free_space_cols),
+                        {static_cast<int>(width_px), static_cast<int>(height_px)});
 }
 
 }  // namespace percept::sim

@@ -41,8 +41,26 @@ std::string voc_xml(const std::string& folder, const std::string& filename, cons
   return x.str();
 }
 
+namespace {
+
+std::string floor_json(const FloorCellTruth& t) {
+  std::ostringstream j;
+  j << ", \"free_space\": {\"rows\": " << t.rows << ", \"cols\": " << t.cols << ", \"clear\": [";
+  char buf[16];
+  for (std::size_t i = 0; i < t.clear.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%s%.3f", i ? ", " : "", static_cast<double>(t.clear[i]));
+    j << buf;
+  }
+  j << "], \"footprint\": \"";
+  for (auto f : t.footprint) j << (f ? '1' : '0');
+  j << "\"}";
+  return j.str();
+}
+
+}  // namespace
+
 std::string manifest_line(const std::string& image, double lux, std::uint64_t seed, const World& w,
-                          const RenderedFrame& f) {
+                          const RenderedFrame& f, const FloorCellTruth* floor) {
   std::ostringstream j;
   char buf[384];
   j << "{\"image\": \"" << image << "\", \"lux\": " << lux << ", \"seed\": " << seed;
@@ -66,7 +84,9 @@ std::string manifest_line(const std::string& image, double lux, std::uint64_t se
     j << buf;
     first = false;
   }
-  j << "]}";
+  j << "]";
+  if (floor) j << floor_json(*floor);
+  j << "}";
   return j.str();
 }
 

@@ -135,4 +135,28 @@ World random_world(std::uint64_t seed, const RandomWorldOptions& o, const FieldS
   return w;
 }
 
+World clear_floor_world(std::uint64_t seed, double tilt_deg, const FieldSpec& field) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  World w;
+  w.field = field;
+  w.self.tilt_deg = tilt_deg;
+  // Anywhere on the field, facing where the floor runs on for 260 cm across
+  // the whole view (+-32 degrees) before a wall.
+  const double X = field.length_cm / 2 + field.border_cm - 5, Y = field.width_cm / 2 + field.border_cm - 5;
+  const double deg = M_PI / 180;
+  for (int tries = 0; tries < 10000; ++tries) {
+    w.self.pose = {(u(rng) * 2 - 1) * field.length_cm / 2, (u(rng) * 2 - 1) * field.width_cm / 2, u(rng) * 360 - 180};
+    bool open = true;
+    for (double a : {-32.0, 0.0, 32.0}) {
+      const double h = (w.self.pose.heading_deg + a) * deg;
+      open = open && std::fabs(w.self.pose.x_cm + 260 * std::cos(h)) < X && std::fabs(w.self.pose.y_cm + 260 * std::sin(h)) < Y;
+    }
+    if (open) break;
+  }
+  const double back = (w.self.pose.heading_deg + 180) * deg;  // the ball behind the robot
+  w.ball.pos_cm = {w.self.pose.x_cm + 25 * std::cos(back), w.self.pose.y_cm + 25 * std::sin(back)};
+  return w;
+}
+
 }  // namespace percept::sim

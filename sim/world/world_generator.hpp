@@ -28,6 +28,10 @@ struct RandomWorldOptions {
 // 12..55 degrees); the ball and most robots land on the floor the camera sees.
 World random_world(std::uint64_t seed, const RandomWorldOptions& options = {}, const FieldSpec& field = {});
 
+// Nothing on the floor in view: our robot near one end looking down the
+// field at `tilt_deg` (the ball behind it), for capturing the floor model.
+World clear_floor_world(std::uint64_t seed, double tilt_deg, const FieldSpec& field = {});
+
 // The seed of image `index` of `percept-sim dataset --set seed=N`: its
 // world (random_world) and its frame's noise (Renderer::render) both take
 // it, so any image of a dataset can be made again on its own.

@@ -1,0 +1,227 @@
+#include "freespace/floor_capture.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "freespace/sad.hpp"
+
+namespace percept::freespace {
+namespace {
+
+float median(std::vector<float> v) {
+  if (v.empty()) return 0;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+cv::Mat median_patch(const std::vector<cv::Mat>& images, const cv::Rect& patch) {
+  cv::Mat out(patch.size(), CV_8UC3);
+  std::vector<std::uint8_t> v(images.size());
+  const int bytes = patch.width * 3;
+  for (int y = 0; y < patch.height; ++y) {
+    std::uint8_t* o = out.ptr(y);
+    for (int i = 0; i < bytes; ++i) {
+      for (std::size_t k = 0; k < images.size(); ++k) v[k] = images[k].ptr(patch.y + y)[patch.x * 3 + i];
+      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+      o[i] = v[v.size() / 2];
+    }
+  }
+  return out;
+}
+
+std::vector<double> terms(double u, double v, int degree) {
+  std::vector<double> t;
+  for (int i = 0; i <= degree; ++i) {
+    for (int j = 0; i + j <= degree; ++j) t.push_back(std::pow(u, i) * std::pow(v, j));
+  }
+  return t;
+}
+
+}  // namespace
+
+cv::Rect template_patch(const grid::CellGrid& grid, int row) {
+  const cv::Size c = grid.cell_size();
+  return {(grid.image().width - c.width) / 2, grid.cell(row, 0).y, c.width, c.height};
+}
+
+std::vector<bool> rows_with_floor(const camera::CameraModel& camera, const camera::HeadGeometry& head,
+                                  const grid::CellGrid& grid, double pan_deg, double tilt_deg, double max_range_cm) {
+  const Eigen::Isometry3d r_T_c = head.camera_in_robot(pan_deg, tilt_deg);
+  std::vector<bool> out(static_cast<std::size_t>(grid.rows()));
+  for (int r = 0; r < grid.rows(); ++r) {
+    const cv::Rect p = template_patch(grid, r);
+    bool near = true;
+    for (int x : {p.x, p.x + p.width}) {
+      const auto q = camera::pixel_to_plane(camera, r_T_c, {static_cast<double>(x), static_cast<double>(p.y)});
+      near = near && q && std::hypot(q->x(), q->y()) <= max_range_cm;
+    }
+    out[static_cast<std::size_t>(r)] = near;
+  }
+  return out;
+}
+
+cv::Mat fit_polynomial(const cv::Mat& values, const cv::Mat& use, int degree) {
+  const int rows = values.rows, cols = values.cols;
+  const auto uv = [&](int r, int c) {
+    return std::pair{(c + 0.5) / cols * 2 - 1, (r + 0.5) / rows * 2 - 1};
+  };
+  const int n_terms = static_cast<int>(terms(0, 0, degree).size());
+  cv::Mat out = cv::Mat::zeros(rows, cols, CV_32F);
+  if (degree <= 0 || cv::countNonZero(use) < 2 * n_terms) {
+    values.copyTo(out, use);
+    return out;
+  }
+  cv::Mat A(0, n_terms, CV_64F), b(0, 1, CV_64F);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      if (!use.at<std::uint8_t>(r, c)) continue;
+      const auto [u, v] = uv(r, c);
+      const std::vector<double> t = terms(u, v, degree);
+      A.push_back(cv::Mat(t).t());
+      b.push_back(static_cast<double>(values.at<float>(r, c)));
+    }
+  }
+  cv::Mat x;
+  cv::solve(A, b, x, cv::DECOMP_SVD);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      if (!use.at<std::uint8_t>(r, c)) continue;
+      const auto [u, v] = uv(r, c);
+      const std::vector<double> t = terms(u, v, degree);
+      out.at<float>(r, c) = static_cast<float>(cv::Mat(t).dot(x));
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// Pixels of clear floor that match the carpet's template badly are paint:
+// their colour over the cell's carpet colour, per channel, for each one.
+void collect_paint(const cv::Mat& cell, const cv::Mat& templ, const cv::Vec3f& carpet, std::vector<float> (&ratios)[3],
+                   std::size_t& seen) {
+  std::vector<float> d;
+  d.reserve(cell.total());
+  for (int y = 0; y < cell.rows; ++y) {
+    const cv::Vec3b* a = cell.ptr<cv::Vec3b>(y);
+    const cv::Vec3b* b = templ.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < cell.cols; ++x) {
+      d.push_back(static_cast<float>(std::abs(a[x][0] - b[x][0]) + std::abs(a[x][1] - b[x][1]) + std::abs(a[x][2] - b[x][2])));
+    }
+  }
+  const float typical = std::max(3.f, median(d)), cut = 6 * typical;
+  seen += d.size();
+  for (int y = 0, i = 0; y < cell.rows; ++y) {
+    const cv::Vec3b* a = cell.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < cell.cols; ++x, ++i) {
+      if (d[static_cast<std::size_t>(i)] <= cut) continue;
+      for (int k = 0; k < 3; ++k) ratios[k].push_back(a[x][k] / std::max(1.f, carpet[k]));
+    }
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// How often each nearer byte difference (carpet or paint) occurs.
+void near_histogram(const cv::Mat& cell, const cv::Mat& templ, const cv::Mat& paint, std::array<std::uint64_t, 256>& h) {
+  const int bytes = cell.cols * cell.channels();
+  for (int y = 0; y < cell.rows; ++y) {
+    const std::uint8_t* a = cell.ptr(y);
+    const std::uint8_t* t = templ.ptr(y);
+    const std::uint8_t* p = paint.ptr(y);
+    for (int i = 0; i < bytes; ++i) {
+      const int lo = std::min(t[i], p[i]), hi = std::max(t[i], p[i]);
+      ++h[static_cast<std::size_t>(a[i] < lo ? lo - a[i] : a[i] > hi ? a[i] - hi : 0)];
+    }
+  }
+}
+
+float quantile(const std::array<std::uint64_t, 256>& h, double q) {
+  std::uint64_t all = 0, run = 0;
+  for (auto n : h) all += n;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    run += h[i];
+    if (static_cast<double>(run) >= q * static_cast<double>(all)) return static_cast<float>(i);
+  }
+  return 255;
+}
+
+}  // namespace
+
+Result<FloorBank> capture_bank(const CaptureInput& in, const grid::CellGrid& grid) {
+  if (in.images.empty()) return ParseError{"no_images", "floor capture: no image of clear floor", 0};
+  for (const auto& im : in.images) {
+    if (im.type() != CV_8UC3 || im.size() != grid.image()) {
+      return ParseError{"bad_image", fmt::format("floor capture: an image is not {}x{} BGR", grid.image().width,
+                                                 grid.image().height), 0};
+    }
+  }
+  if (static_cast<int>(in.row_has_floor.size()) != grid.rows() ||
+      std::none_of(in.row_has_floor.begin(), in.row_has_floor.end(), [](bool b) { return b; })) {
+    return ParseError{"no_floor", "floor capture: no grid row shows floor within range at this tilt", 0};
+  }
+  FloorBank b;
+  b.tilt_deg = in.tilt_deg;
+  b.templates.resize(static_cast<std::size_t>(grid.rows()));
+  cv::Mat raw = cv::Mat::zeros(grid.rows(), grid.cols(), CV_32F), use = cv::Mat::zeros(grid.rows(), grid.cols(), CV_8U);
+  b.colour = cv::Mat::zeros(grid.rows(), grid.cols(), CV_32FC3);
+  std::vector<std::vector<float>> sads(static_cast<std::size_t>(grid.count()));
+  std::vector<float> paint[3];
+  std::size_t seen = 0;
+  for (int r = 0; r < grid.rows(); ++r) {
+    if (!in.row_has_floor[static_cast<std::size_t>(r)]) continue;
+    b.templates[static_cast<std::size_t>(r)] = median_patch(in.images, template_patch(grid, r));
+    for (int c = 0; c < grid.cols(); ++c) {
+      std::vector<float> channel[3];
+      for (const auto& im : in.images) {
+        const cv::Scalar m = cv::mean(im(grid.cell(r, c)));
+        for (int k = 0; k < 3; ++k) channel[k].push_back(static_cast<float>(m[k]));
+      }
+      b.colour.at<cv::Vec3f>(r, c) = {median(channel[0]), median(channel[1]), median(channel[2])};
+      const cv::Mat t = b.cell_template(r, c, 1.0);
+      for (const auto& im : in.images) collect_paint(im(grid.cell(r, c)), t, b.colour.at<cv::Vec3f>(r, c), paint, seen);
+      use.at<std::uint8_t>(r, c) = 1;
+    }
+  }
+  // Paint needs a few hundred pixels' worth of evidence (1 in 500 of those seen).
+  if (paint[0].size() * 500 >= seen) b.paint = {median(paint[0]), median(paint[1]), median(paint[2])};
+  b.cut = cv::Mat::zeros(grid.rows(), grid.cols(), CV_32F);
+  for (int r = 0; r < grid.rows(); ++r) {
+    if (!in.row_has_floor[static_cast<std::size_t>(r)]) continue;
+    for (int c = 0; c < grid.cols(); ++c) {
+      const cv::Mat t = b.cell_template(r, c, 1.0), p = b.cell_paint(r, c, 1.0);
+      std::vector<float> d;
+      std::array<std::uint64_t, 256> hist{};
+      for (const auto& im : in.images) {
+        d.push_back(static_cast<float>(cell_sums(im(grid.cell(r, c)), t, p, 255).floor_sad));
+        near_histogram(im(grid.cell(r, c)), t, p, hist);
+      }
+      b.cut.at<float>(r, c) = quantile(hist, 0.999);
+      raw.at<float>(r, c) = std::max(1.f, median(d));
+      sads[static_cast<std::size_t>(r * grid.cols() + c)] = std::move(d);
+    }
+  }
+  b.expected_sad = fit_polynomial(raw, use, in.polynomial_degree);
+  for (int i = 0; i < grid.count(); ++i) {  // a polynomial can dip under zero far from the data
+    float& e = b.expected_sad.at<float>(i / grid.cols(), i % grid.cols());
+    if (use.at<std::uint8_t>(i / grid.cols(), i % grid.cols())) e = std::max(e, 0.5f * raw.at<float>(i / grid.cols(), i % grid.cols()));
+  }
+  std::vector<float> n;
+  for (int i = 0; i < grid.count(); ++i) {
+    const float e = b.expected_sad.at<float>(i / grid.cols(), i % grid.cols());
+    if (e <= 0) continue;
+    for (float d : sads[static_cast<std::size_t>(i)]) n.push_back(d / e);
+  }
+  const float mid = median(n);
+  for (float& v : n) v = std::fabs(v - mid);
+  b.spread = 1.4826f * median(n);
+  return b;
+}
+
+}  // namespace percept::freespace

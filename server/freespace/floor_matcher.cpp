@@ -1,0 +1,108 @@
+#include "freespace/floor_matcher.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include "freespace/sad.hpp"
+
+namespace percept::freespace {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 1;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+}  // namespace
+
+void FloorMatcher::build_templates(const FloorBank& bank, const grid::CellGrid& grid) {
+  if (bank_ == &bank && std::fabs(gain_ - applied_) < 0.004) return;
+  const auto n = static_cast<std::size_t>(grid.count());
+  templates_.resize(n);
+  paints_.resize(n);
+  cuts_.resize(n);
+  for (int r = 0; r < grid.rows(); ++r) {
+    for (int c = 0; c < grid.cols(); ++c) {
+      const auto i = static_cast<std::size_t>(r * grid.cols() + c);
+      templates_[i] = bank.cell_template(r, c, gain_);
+      paints_[i] = bank.cell_paint(r, c, gain_);
+      cuts_[i] = static_cast<std::uint8_t>(std::clamp(cut_margin_ * gain_ * bank.cut.at<float>(r, c), 1.0, 255.0));
+    }
+  }
+  applied_ = gain_;
+  bank_ = &bank;
+}
+
+void FloorMatcher::sums(const cv::Mat& image, const FloorBank& bank, const grid::CellGrid& grid, MatchResult& m,
+                        std::vector<float>& floor_sad, std::vector<float>& level) const {
+  const auto n = static_cast<std::size_t>(grid.count());
+  m.sad.assign(n, kNaN);
+  m.outliers.assign(n, kNaN);
+  floor_sad.assign(n, kNaN);
+  level.assign(n, kNaN);
+  for (int r = 0; r < grid.rows(); ++r) {
+    if (!bank.row_has_floor(r)) continue;
+    for (int c = 0; c < grid.cols(); ++c) {
+      const std::size_t i = static_cast<std::size_t>(r * grid.cols() + c);
+      const CellSums s = cell_sums(image(grid.cell(r, c)), templates_[i], paints_[i], cuts_[i]);
+      const auto bytes = static_cast<float>(templates_[i].total() * 3);
+      m.sad[i] = static_cast<float>(s.sad);
+      floor_sad[i] = static_cast<float>(s.floor_sad);
+      m.outliers[i] = static_cast<float>(s.outliers) / bytes;
+      level[i] = static_cast<float>(s.intensity) / bytes;
+    }
+  }
+}
+
+void FloorMatcher::follow_light(const std::vector<float>& level, const FloorBank& bank, const grid::CellGrid& grid,
+                                const std::vector<Cell>& last, MatchResult& m) {
+  double now = 0, expected = 0;
+  for (std::size_t i = 0; i < level.size(); ++i) {
+    const bool region = last.size() == level.size() ? last[i] == Cell::kFree : true;
+    if (!region || !std::isfinite(level[i])) continue;
+    now += level[i];
+    expected += applied_ * bank.intensity(static_cast<int>(i) / grid.cols(), static_cast<int>(i) % grid.cols());
+  }
+  if (expected <= 0) return;
+  if (std::fabs(now - expected) <= settings_.sensitivity * expected) gain_ = applied_ * now / expected;  // from the next frame
+  else m.held = true;
+}
+
+MatchResult FloorMatcher::match(const cv::Mat& image, const FloorBank& bank, const grid::CellGrid& grid,
+                                const std::vector<Cell>& last, double cut_margin) {
+  const bool fresh = bank_ != &bank || cut_margin != cut_margin_;
+  if (fresh) gain_ = 1;
+  cut_margin_ = cut_margin;
+  if (fresh) bank_ = nullptr;
+  build_templates(bank, grid);
+  MatchResult m;
+  std::vector<float> level, floor_sad;
+  sums(image, bank, grid, m, floor_sad, level);
+  if (settings_.enabled && fresh) {
+    std::vector<double> ratio;
+    for (std::size_t i = 0; i < level.size(); ++i) {
+      const double want = bank.intensity(static_cast<int>(i) / grid.cols(), static_cast<int>(i) % grid.cols());
+      if (std::isfinite(level[i]) && want > 0) ratio.push_back(level[i] / want);
+    }
+    gain_ = std::clamp(median(ratio), 0.05, 20.0);
+    build_templates(bank, grid);
+    sums(image, bank, grid, m, floor_sad, level);
+  } else if (settings_.enabled) {
+    follow_light(level, bank, grid, last, m);
+  }
+  m.gain = applied_;
+  m.normalised.assign(m.sad.size(), kNaN);
+  for (std::size_t i = 0; i < m.sad.size(); ++i) {
+    const float e = bank.expected_sad.at<float>(static_cast<int>(i) / grid.cols(), static_cast<int>(i) % grid.cols());
+    if (std::isfinite(floor_sad[i]) && e > 0) m.normalised[i] = static_cast<float>(floor_sad[i] / (e * applied_));
+  }
+  return m;
+}
+
+}  // namespace percept::freespace

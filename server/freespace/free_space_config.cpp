@@ -1,0 +1,34 @@
+#include "freespace/free_space_config.hpp"
+
+namespace percept::freespace {
+
+void FreeSpaceConfig::register_all(settings::Registry& r) {
+  r.add("free_space.enabled", &enabled,
+        "find free floor by template matching (seed 001); needs a floor model, see --capture-floor");
+  r.add("free_space.model", &model, "floor template file; a relative path is in the models folder");
+  r.add("free_space.rows", &rows, "grid rows (the paper: 7)");
+  r.add("free_space.cols", &cols, "grid columns (the paper: 8)");
+  r.add("free_space.tilt_tolerance_deg", &tilt_tolerance_deg,
+        "use the floor bank captured nearest the head's tilt if within this many degrees; else every cell is unknown");
+  r.add("free_space.max_range_cm", &max_range_cm, "a grid row whose floor lies farther than this gets no template");
+  r.add("free_space.capture_frames", &capture_frames, "images of clear floor one capture takes");
+  r.add("free_space.polynomial_degree", &polynomial_degree,
+        "degree of the polynomial fitted to the clear-floor SAD (eq. 2); 0: each cell's own median");
+  r.add("free_space.threshold.floor_k", &threshold.floor_k,
+        "the threshold on D/E is at least 1 + floor_k x the clear-floor spread");
+  r.add("free_space.threshold.ceiling_k", &threshold.ceiling_k,
+        "... and at most 1 + ceiling_k x the clear-floor spread");
+  r.add("free_space.threshold.cut_margin", &threshold.cut_margin,
+        "a byte is an outlier when it differs from the floor by more than this times the clear-floor cut "
+        "(the difference clear floor exceeds 1 time in 1000)");
+  r.add("free_space.threshold.max_outlier_share", &threshold.max_outlier_share,
+        "a cell with a larger share of outlier bytes is occupied (0.005: a ball of 2 cm radius at 2.5 m)");
+  r.add("free_space.lighting.enabled", &lighting.enabled, "follow slow changes of light (eq. 12-14)");
+  r.add("free_space.lighting.sensitivity", &lighting.sensitivity,
+        "largest change of the free floor's intensity followed from one frame to the next, as a share (eq. 13)");
+  r.add("free_space.max_speed_cm_s", &max_speed_cm_s, "suggested speed with the whole centre column free (eq. 4)");
+  r.add("free_space.voting.frames", &voting.frames, "frames the suggested motion is voted over (1: no filter)");
+  r.add("free_space.voting.sector_deg", &voting.sector_deg, "headings within one sector of this width vote alike");
+}
+
+}  // namespace percept::freespace
