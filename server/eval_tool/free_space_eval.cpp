@@ -119,8 +119,8 @@ ConditionResult run_condition(const FreeSpaceEvalOptions& o, const FloorModel& m
       const auto& m = stage.last_match();
       const std::string& cells = ctx.out.free_space().cells();
       for (std::size_t k = 0; k < cells.size(); ++k) {
-        std::fprintf(stderr, "CELL %d %zu %d %.3f %d %.3f %.4f %.1f\n", i, k, cells[k], truth.clear[k], truth.footprint[k],
-                     m.normalised[k], m.outliers[k], f.tilt_deg);
+        std::fprintf(stderr, "CELL %d %zu %d %.3f %d %.3f %.4f %.1f %.4f\n", i, k, cells[k], truth.clear[k], truth.footprint[k],
+                     m.normalised[k], m.outliers[k], f.tilt_deg, m.carpet_outliers[k]);
       }
     }
   }

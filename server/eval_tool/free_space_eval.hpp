@@ -26,7 +26,7 @@ struct FreeSpaceEvalOptions {
   bool uneven = true;               // also every lux level with uneven light
   std::vector<double> capture_tilts{12, 16, 20, 24, 28, 32, 36, 40, 44, 48, 52, 56};
   double capture_lux = 780;
-  double min_clear = 0.9;           // a truth cell is free with this share of clear carpet and no footprint
+  double min_clear = 0.99;          // a truth cell is free with this share of clear carpet and no footprint
   std::string model_path;           // a floor model file instead of capturing one
   freespace::FreeSpaceConfig config;
   camera::Intrinsics intrinsics;

@@ -6,17 +6,20 @@
 
 #include <fmt/format.h>
 
+#include "freespace/paint_check.hpp"
 #include "freespace/sad.hpp"
 
 namespace percept::freespace {
 namespace {
 
-float median(std::vector<float> v) {
+float quantile_of(std::vector<float> v, double q) {
   if (v.empty()) return 0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
+  const auto at = v.begin() + static_cast<std::ptrdiff_t>(std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size()))));
+  std::nth_element(v.begin(), at, v.end());
+  return *at;
 }
+
+float median(std::vector<float> v) { return quantile_of(std::move(v), 0.5); }
 
 cv::Mat median_patch(const std::vector<cv::Mat>& images, const cv::Rect& patch) {
   cv::Mat out(patch.size(), CV_8UC3);
@@ -128,17 +131,14 @@ void collect_paint(const cv::Mat& cell, const cv::Mat& templ, const cv::Vec3f& c
 
 namespace {
 
-// How often each nearer byte difference (carpet or paint) occurs.
-void near_histogram(const cv::Mat& cell, const cv::Mat& templ, const cv::Mat& paint, std::array<std::uint64_t, 256>& h) {
+// How often each byte's distance from the floor box occurs.
+void box_histogram(const cv::Mat& cell, const cv::Mat& lo, const cv::Mat& hi, std::array<std::uint64_t, 256>& h) {
   const int bytes = cell.cols * cell.channels();
   for (int y = 0; y < cell.rows; ++y) {
     const std::uint8_t* a = cell.ptr(y);
-    const std::uint8_t* t = templ.ptr(y);
-    const std::uint8_t* p = paint.ptr(y);
-    for (int i = 0; i < bytes; ++i) {
-      const int lo = std::min(t[i], p[i]), hi = std::max(t[i], p[i]);
-      ++h[static_cast<std::size_t>(a[i] < lo ? lo - a[i] : a[i] > hi ? a[i] - hi : 0)];
-    }
+    const std::uint8_t* l = lo.ptr(y);
+    const std::uint8_t* u = hi.ptr(y);
+    for (int i = 0; i < bytes; ++i) ++h[static_cast<std::size_t>(a[i] < l[i] ? l[i] - a[i] : a[i] > u[i] ? a[i] - u[i] : 0)];
   }
 }
 
@@ -150,6 +150,27 @@ float quantile(const std::array<std::uint64_t, 256>& h, double q) {
     if (static_cast<double>(run) >= q * static_cast<double>(all)) return static_cast<float>(i);
   }
   return 255;
+}
+
+// The paint-fit residual clear floor exceeds 1 time in 1000, over every cell.
+float paint_cut(const std::vector<cv::Mat>& images, const grid::CellGrid& grid, const FloorBank& b) {
+  std::array<std::uint64_t, 256> hist{};
+  for (int r = 0; r < grid.rows(); ++r) {
+    if (!b.row_has_floor(r)) continue;
+    for (int c = 0; c < grid.cols(); ++c) {
+      const cv::Vec3f carpet = b.colour.at<cv::Vec3f>(r, c);
+      const PaintFit fit(carpet, b.paint.mul(carpet));
+      for (const auto& im : images) {
+        const cv::Mat cell = im(grid.cell(r, c));
+        for (int y = 0; y < cell.rows; y += 2) {
+          for (int x = 0; x < cell.cols; x += 2) {
+            ++hist[static_cast<std::size_t>(std::min(255.f, fit.residual(cell.at<cv::Vec3b>(y, x))))];
+          }
+        }
+      }
+    }
+  }
+  return quantile(hist, 0.999);
 }
 
 }  // namespace
@@ -189,24 +210,31 @@ Result<FloorBank> capture_bank(const CaptureInput& in, const grid::CellGrid& gri
       use.at<std::uint8_t>(r, c) = 1;
     }
   }
-  // Paint needs a few hundred pixels' worth of evidence (1 in 500 of those seen).
-  if (paint[0].size() * 500 >= seen) b.paint = {median(paint[0]), median(paint[1]), median(paint[2])};
+  // Paint needs a few hundred pixels' worth of evidence (1 in 500 of those
+  // seen); its colour is the far end of those pixels (the rest are edges
+  // blurred or worn into the carpet).
+  if (paint[0].size() * 500 >= seen) {
+    b.paint = {quantile_of(paint[0], 0.9), quantile_of(paint[1], 0.9), quantile_of(paint[2], 0.9)};
+  }
   b.cut = cv::Mat::zeros(grid.rows(), grid.cols(), CV_32F);
   for (int r = 0; r < grid.rows(); ++r) {
     if (!in.row_has_floor[static_cast<std::size_t>(r)]) continue;
     for (int c = 0; c < grid.cols(); ++c) {
-      const cv::Mat t = b.cell_template(r, c, 1.0), p = b.cell_paint(r, c, 1.0);
+      const cv::Mat t = b.cell_template(r, c, 1.0);
+      cv::Mat lo, hi;
+      b.cell_box(r, c, 1.0, lo, hi);
       std::vector<float> d;
       std::array<std::uint64_t, 256> hist{};
       for (const auto& im : in.images) {
-        d.push_back(static_cast<float>(cell_sums(im(grid.cell(r, c)), t, p, 255).floor_sad));
-        near_histogram(im(grid.cell(r, c)), t, p, hist);
+        d.push_back(static_cast<float>(cell_sums(im(grid.cell(r, c)), t, lo, hi, 255).floor_sad));
+        box_histogram(im(grid.cell(r, c)), lo, hi, hist);
       }
       b.cut.at<float>(r, c) = quantile(hist, 0.999);
       raw.at<float>(r, c) = std::max(1.f, median(d));
       sads[static_cast<std::size_t>(r * grid.cols() + c)] = std::move(d);
     }
   }
+  if (b.has_paint()) b.paint_cut = paint_cut(in.images, grid, b);
   b.expected_sad = fit_polynomial(raw, use, in.polynomial_degree);
   for (int i = 0; i < grid.count(); ++i) {  // a polynomial can dip under zero far from the data
     float& e = b.expected_sad.at<float>(i / grid.cols(), i % grid.cols());

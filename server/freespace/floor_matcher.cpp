@@ -5,12 +5,16 @@
 #include <cstdlib>
 #include <limits>
 
+#include "freespace/paint_check.hpp"
 #include "freespace/sad.hpp"
 
 namespace percept::freespace {
 namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+// A cell is the carpet at another brightness when its channels' ratios to
+// the captured colour agree within this factor (a wall or a robot's do not).
+constexpr double kCarpetCast = 1.15;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 1;
@@ -25,13 +29,14 @@ void FloorMatcher::build_templates(const FloorBank& bank, const grid::CellGrid& 
   if (bank_ == &bank && std::fabs(gain_ - applied_) < 0.004) return;
   const auto n = static_cast<std::size_t>(grid.count());
   templates_.resize(n);
-  paints_.resize(n);
+  lows_.resize(n);
+  highs_.resize(n);
   cuts_.resize(n);
   for (int r = 0; r < grid.rows(); ++r) {
     for (int c = 0; c < grid.cols(); ++c) {
       const auto i = static_cast<std::size_t>(r * grid.cols() + c);
       templates_[i] = bank.cell_template(r, c, gain_);
-      paints_[i] = bank.cell_paint(r, c, gain_);
+      bank.cell_box(r, c, gain_, lows_[i], highs_[i]);
       cuts_[i] = static_cast<std::uint8_t>(std::clamp(cut_margin_ * gain_ * bank.cut.at<float>(r, c), 1.0, 255.0));
     }
   }
@@ -44,17 +49,19 @@ void FloorMatcher::sums(const cv::Mat& image, const FloorBank& bank, const grid:
   const auto n = static_cast<std::size_t>(grid.count());
   m.sad.assign(n, kNaN);
   m.outliers.assign(n, kNaN);
+  m.carpet_outliers.assign(n, kNaN);
   floor_sad.assign(n, kNaN);
   level.assign(n, kNaN);
   for (int r = 0; r < grid.rows(); ++r) {
     if (!bank.row_has_floor(r)) continue;
     for (int c = 0; c < grid.cols(); ++c) {
       const std::size_t i = static_cast<std::size_t>(r * grid.cols() + c);
-      const CellSums s = cell_sums(image(grid.cell(r, c)), templates_[i], paints_[i], cuts_[i]);
+      const CellSums s = cell_sums(image(grid.cell(r, c)), templates_[i], lows_[i], highs_[i], cuts_[i]);
       const auto bytes = static_cast<float>(templates_[i].total() * 3);
       m.sad[i] = static_cast<float>(s.sad);
       floor_sad[i] = static_cast<float>(s.floor_sad);
       m.outliers[i] = static_cast<float>(s.outliers) / bytes;
+      m.carpet_outliers[i] = static_cast<float>(s.carpet_outliers) / bytes;
       level[i] = static_cast<float>(s.intensity) / bytes;
     }
   }
@@ -74,6 +81,36 @@ void FloorMatcher::follow_light(const std::vector<float>& level, const FloorBank
   else m.held = true;
 }
 
+double FloorMatcher::paint_outliers(const cv::Mat& image, const FloorBank& bank, const grid::CellGrid& grid,
+                                    int cell) const {
+  if (!bank.has_paint()) return 0;
+  const int r = cell / grid.cols(), c = cell % grid.cols();
+  const cv::Vec3f carpet = bank.colour.at<cv::Vec3f>(r, c) * static_cast<float>(applied_);
+  return freespace::paint_outliers(image(grid.cell(r, c)), PaintFit(carpet, bank.paint.mul(carpet)),
+                                   bank.paint_cut * static_cast<float>(std::max(1.0, cut_margin_ * applied_)));
+}
+
+double FloorMatcher::first_gain(const cv::Mat& image, const FloorBank& bank, const grid::CellGrid& grid) const {
+  std::vector<double> carpet, all;
+  for (int r = 0; r < grid.rows(); ++r) {
+    if (!bank.row_has_floor(r)) continue;
+    for (int c = 0; c < grid.cols(); ++c) {
+      const cv::Scalar now = cv::mean(image(grid.cell(r, c)));
+      const cv::Vec3f then = bank.colour.at<cv::Vec3f>(r, c);
+      double lo = 1e9, hi = 0, sum = 0;
+      for (int k = 0; k < 3; ++k) {
+        const double q = now[k] / std::max(1.f, then[k]);
+        lo = std::min(lo, q);
+        hi = std::max(hi, q);
+        sum += q / 3;
+      }
+      all.push_back(sum);
+      if (hi < kCarpetCast * lo) carpet.push_back(sum);
+    }
+  }
+  return std::clamp(median(carpet.empty() ? all : carpet), 0.05, 20.0);
+}
+
 MatchResult FloorMatcher::match(const cv::Mat& image, const FloorBank& bank, const grid::CellGrid& grid,
                                 const std::vector<Cell>& last, double cut_margin) {
   const bool fresh = bank_ != &bank || cut_margin != cut_margin_;
@@ -85,12 +122,7 @@ MatchResult FloorMatcher::match(const cv::Mat& image, const FloorBank& bank, con
   std::vector<float> level, floor_sad;
   sums(image, bank, grid, m, floor_sad, level);
   if (settings_.enabled && fresh) {
-    std::vector<double> ratio;
-    for (std::size_t i = 0; i < level.size(); ++i) {
-      const double want = bank.intensity(static_cast<int>(i) / grid.cols(), static_cast<int>(i) % grid.cols());
-      if (std::isfinite(level[i]) && want > 0) ratio.push_back(level[i] / want);
-    }
-    gain_ = std::clamp(median(ratio), 0.05, 20.0);
+    gain_ = first_gain(image, bank, grid);
     build_templates(bank, grid);
     sums(image, bank, grid, m, floor_sad, level);
   } else if (settings_.enabled) {

@@ -8,8 +8,8 @@
 // `sensitivity` of it moves the templates with it (eq. 14, as a gain, which
 // is how a camera's brightness changes), a larger one (a sudden step, a
 // shadow) is not followed. The first frame after a reset takes the gain
-// from the median over all cells, so a model captured in other light
-// starts right. Each byte is matched with the carpet's template or the
+// from the median over the cells whose colour is the carpet's at another
+// brightness, so a model captured in other light starts right. Each byte is matched with the carpet's template or the
 // lines' paint, whichever is nearer, so lines (floor) do not make a cell
 // occupied; and the bytes that differ more than clear floor ever does are
 // counted, so a small object is not lost in the carpet's texture.
@@ -33,6 +33,7 @@ struct MatchResult {
   std::vector<float> sad;         // D per cell; NaN where the row has no template
   std::vector<float> normalised;  // n = floor SAD / (E * gain); NaN where not evaluated
   std::vector<float> outliers;    // share of the cell's bytes beyond the clear-floor cut; NaN where not evaluated
+  std::vector<float> carpet_outliers;  // the same against the carpet alone
   double gain = 1;                // the light now over that at capture
   bool held = false;              // the light changed more than the sensitivity: not followed
 };
@@ -47,9 +48,13 @@ class FloorMatcher {
   MatchResult match(const cv::Mat& image, const FloorBank& bank, const grid::CellGrid& grid,
                     const std::vector<Cell>& last, double cut_margin);
   void reset() { bank_ = nullptr; }
+  // Share of the cell's pixels the carpet-and-paint fit leaves beyond the
+  // bank's paint cut (paint_check.hpp); 0 when the bank has no paint.
+  double paint_outliers(const cv::Mat& image, const FloorBank& bank, const grid::CellGrid& grid, int cell) const;
 
  private:
   void build_templates(const FloorBank& bank, const grid::CellGrid& grid);
+  double first_gain(const cv::Mat& image, const FloorBank& bank, const grid::CellGrid& grid) const;
   void sums(const cv::Mat& image, const FloorBank& bank, const grid::CellGrid& grid, MatchResult& m,
             std::vector<float>& floor_sad, std::vector<float>& level) const;
   void follow_light(const std::vector<float>& level, const FloorBank& bank, const grid::CellGrid& grid,
@@ -59,7 +64,7 @@ class FloorMatcher {
   const FloorBank* bank_ = nullptr;
   double gain_ = 1, applied_ = 0;
   double cut_margin_ = 1;
-  std::vector<cv::Mat> templates_, paints_;  // per cell, at gain applied_
+  std::vector<cv::Mat> templates_, lows_, highs_;  // per cell, at gain applied_
   std::vector<std::uint8_t> cuts_;
 };
 

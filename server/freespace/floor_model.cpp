@@ -57,12 +57,14 @@ Result<FloorBank> take_bank(Reader& in, const FloorModel& m, int index) {
   std::uint8_t has[64];
   const auto cut = [&] { return bad("truncated", fmt::format("bank {} is cut short", index), in.at); };
   if (!in.take(&tilt, sizeof tilt) || !in.take(&spread, sizeof spread) || !in.take(&b.paint, sizeof b.paint) ||
+      !in.take(&b.paint_cut, sizeof b.paint_cut) ||
       !in.take(has, static_cast<std::size_t>(m.rows))) {
     return cut();
   }
   const bool paint_ok = std::isfinite(b.paint[0]) && std::isfinite(b.paint[1]) && std::isfinite(b.paint[2]) &&
                         b.paint[0] >= 0 && b.paint[1] >= 0 && b.paint[2] >= 0 && b.paint[0] < 1e3 &&
-                        b.paint[1] < 1e3 && b.paint[2] < 1e3;
+                        b.paint[1] < 1e3 && b.paint[2] < 1e3 && std::isfinite(b.paint_cut) &&
+                        b.paint_cut >= 0 && b.paint_cut < 1e4;
   if (!std::isfinite(tilt) || std::fabs(tilt) > 90 || !std::isfinite(spread) || spread < 0 || !paint_ok) {
     return bad("bad_value", fmt::format("bank {} has a tilt or spread out of range", index), in.at);
   }
@@ -100,11 +102,20 @@ cv::Mat FloorBank::cell_template(int row, int col, double gain) const {
   return out;
 }
 
-cv::Mat FloorBank::cell_paint(int row, int col, double gain) const {
-  if (!has_paint()) return cell_template(row, col, gain);
-  const cv::Vec3f p = paint.mul(colour.at<cv::Vec3f>(row, col)) * static_cast<float>(gain);
-  return cv::Mat(templates[static_cast<std::size_t>(row)].size(), CV_8UC3,
-                 cv::Scalar(std::min(255.f, p[0]), std::min(255.f, p[1]), std::min(255.f, p[2])));
+void FloorBank::cell_box(int row, int col, double gain, cv::Mat& lo, cv::Mat& hi) const {
+  const cv::Mat t = cell_template(row, col, gain);
+  if (t.empty()) {
+    lo.release();
+    hi.release();
+    return;
+  }
+  cv::Mat p = t;
+  if (has_paint()) {
+    const cv::Vec3f v = paint.mul(colour.at<cv::Vec3f>(row, col)) * static_cast<float>(gain);
+    p = cv::Mat(t.size(), CV_8UC3, cv::Scalar(std::min(255.f, v[0]), std::min(255.f, v[1]), std::min(255.f, v[2])));
+  }
+  lo = cv::min(t, p);
+  hi = cv::max(t, p);
 }
 
 double FloorBank::intensity(int row, int col) const {
@@ -137,6 +148,7 @@ std::string write_floor_model(const FloorModel& m) {
     put_bytes(out, &b.tilt_deg, sizeof b.tilt_deg);
     put_bytes(out, &b.spread, sizeof b.spread);
     put_bytes(out, &b.paint, sizeof b.paint);
+    put_bytes(out, &b.paint_cut, sizeof b.paint_cut);
     for (int r = 0; r < m.rows; ++r) out.push_back(b.row_has_floor(r) ? 1 : 0);
     for (int r = 0; r < m.rows; ++r) {
       if (!b.row_has_floor(r)) continue;

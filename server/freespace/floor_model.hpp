@@ -25,6 +25,7 @@ struct FloorBank {
   cv::Mat colour;                  // rows x cols CV_32FC3, a clear cell's mean B, G, R
   cv::Vec3f paint{0, 0, 0};        // the lines' colour over the carpet's, per channel; 0: no lines seen
   cv::Mat cut;                     // rows x cols CV_32F, a byte difference clear floor exceeds 1 time in 1000
+  float paint_cut = 0;             // a paint-fit residual (paint_check.hpp) clear floor exceeds 1 time in 1000
   float spread = 0;                // robust standard deviation of D/E on clear floor
 
   bool row_has_floor(int row) const { return !templates[static_cast<std::size_t>(row)].empty(); }
@@ -32,9 +33,9 @@ struct FloorBank {
   // The template a cell is matched with: its row's, scaled per channel to
   // the cell's clear-floor colour times `gain` (the light now over then).
   cv::Mat cell_template(int row, int col, double gain) const;
-  // The cell filled with the paint's colour there, times `gain`; the
-  // template itself when no paint was seen.
-  cv::Mat cell_paint(int row, int col, double gain) const;
+  // The floor's box for a cell, per byte: from the carpet's template or the
+  // paint, whichever is darker, to whichever is brighter; at `gain`.
+  void cell_box(int row, int col, double gain, cv::Mat& lo, cv::Mat& hi) const;
   // A clear cell's mean byte value (all channels).
   double intensity(int row, int col) const;
 };

@@ -81,6 +81,14 @@ void FreeSpaceStage::evaluate(pipeline::FrameContext& ctx, const FloorBank& bank
   if (last_match_.held) ++held_;
   const Classified c = classify(last_match_.normalised, last_match_.outliers, bank.spread, config_.threshold);
   cells_ = c.cells;
+  // A free cell with pixels that are not carpet: a line, or something of a colour between carpet and paint.
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    if (cells_[i] != Cell::kFree || !(last_match_.carpet_outliers[i] > config_.threshold.max_outlier_share)) continue;
+    ++paint_checks_;
+    if (matcher_.paint_outliers(ctx.camera.image, bank, grid_, static_cast<int>(i)) > config_.threshold.max_outlier_share) {
+      cells_[i] = Cell::kOccupied;
+    }
+  }
   ++evaluated_;
   const Motion m = voting_.push(motion_from_cells(cells_, grid_.rows(), grid_.cols(), config_.max_speed_cm_s,
                                                   [&](int col) { return column_heading(col, ctx); }));
@@ -131,7 +139,7 @@ void FreeSpaceStage::reset() {
 }
 
 FreeSpaceFigures FreeSpaceStage::figures() const {
-  return {frames_, evaluated_, no_bank_, bad_image_, held_, captures_, capture_errors_, free_, occupied_};
+  return {frames_, evaluated_, no_bank_, bad_image_, held_, captures_, capture_errors_, free_, occupied_, paint_checks_};
 }
 
 std::string status_figures(const FreeSpaceFigures& f) {

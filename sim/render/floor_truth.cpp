@@ -23,7 +23,7 @@ std::optional<Footprint> footprint_of(const Body& b) {
     f.centre = {c.x(), c.y(), 0};
     for (int k = 0; k < 32; ++k) f.outline.emplace_back(c.x() + r * std::cos(k * M_PI / 16), c.y() + r * std::sin(k * M_PI / 16), 0);
   };
-  if (const auto* s = std::get_if<Sphere>(&b.shape)) disc(s->centre.head<2>(), s->radius);
+  if (const auto* s = std::get_if<Sphere>(&b.shape)) disc(s->centre.head<2>(), 0.5 * s->radius);  // not the floor it overhangs, seen beside it
   else if (const auto* c = std::get_if<Cylinder>(&b.shape)) disc(c->axis_xy, c->radius);
   else if (const auto* x = std::get_if<Box>(&b.shape)) {
     f.centre = {(x->lo.x() + x->hi.x()) / 2, (x->lo.y() + x->hi.y()) / 2, 0};

@@ -4,6 +4,7 @@
 // room beyond), and whether it is under an object's footprint on the floor
 // (the floor under a robot, the ball, an obstacle or a goal, hidden or not):
 // the cell holds the footprint's centre or 2 % of it is under the footprint.
+// A ball's footprint is the floor within half its radius of where it rests.
 
 #include <cstdint>
 #include <vector>
