@@ -21,7 +21,7 @@ target_link_libraries(percept_eval_tracks PUBLIC percept_vision_stage percept_ca
                       percept_render percept_world PRIVATE percept_eval_scoring spdlog::spdlog percept_warnings)
 
 # The free-space stage on simulated scenes against the per-cell truth.
-add_library(percept_eval_free_space STATIC free_space_eval.cpp free_space_report.cpp)
+add_library(percept_eval_free_space STATIC free_space_eval.cpp free_space_report.cpp free_space_draw.cpp)
 target_include_directories(percept_eval_free_space PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(percept_eval_free_space PUBLIC percept_freespace percept_camera
                       PRIVATE percept_render percept_world fmt::fmt percept_warnings)

@@ -3,13 +3,47 @@
 #include <fstream>
 #include <iostream>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "cli/standard_options.hpp"
 #include "eval_tool/free_space_command.hpp"
+#include "eval_tool/free_space_draw.hpp"
 #include "eval_tool/free_space_eval.hpp"
+#include "freespace/free_space_stage.hpp"
 
 namespace po = boost::program_options;
 
 namespace percept::eval {
+namespace {
+
+// The stage on one image: the grid on stdout (a row of digits per grid row:
+// 0 occupied, 1 free, 2 unknown) and drawn to `out`.
+int one_image(const FreeSpaceEvalOptions& o, const std::string& path, double pan, double tilt, const std::string& out) {
+  if (o.model_path.empty()) throw std::invalid_argument("--image needs --model");
+  auto model = freespace::load_floor_model(o.model_path);
+  if (!model) throw std::runtime_error(model.error().message);
+  pipeline::FrameContext ctx;
+  ctx.camera.image = cv::imread(path, cv::IMREAD_COLOR);
+  if (ctx.camera.image.empty()) throw std::runtime_error("cannot read " + path);
+  ctx.head = pipeline::HeadPoseDeg{pan, tilt};
+  const camera::Intrinsics k = o.intrinsics.resized(ctx.camera.image.cols, ctx.camera.image.rows);
+  freespace::FreeSpaceStage stage(o.config, std::move(model).value(), k, o.head, "");
+  stage.process(ctx);
+  const auto& g = ctx.out.free_space();
+  for (std::uint32_t r = 0; r < g.rows(); ++r) {
+    for (std::uint32_t c = 0; c < g.cols(); ++c) std::cout << static_cast<int>(g.cells()[r * g.cols() + c]);
+    std::cout << "\n";
+  }
+  std::cout << "suggested motion: " << ctx.out.suggested_motion().speed_cm_s() << " cm/s at "
+            << ctx.out.suggested_motion().heading_deg() << " deg\n";
+  if (!out.empty()) {
+    const grid::CellGrid grid(static_cast<int>(g.rows()), static_cast<int>(g.cols()), ctx.camera.image.size());
+    cv::imwrite(out, draw_free_space(ctx.camera.image, grid, g.cells(), stage.last_match()));
+  }
+  return 0;
+}
+
+}  // namespace
 
 int free_space_main(int argc, char** argv) {
   settings::Registry registry;
@@ -20,6 +54,8 @@ int free_space_main(int argc, char** argv) {
   cli::StandardOptions standard;
   std::string json_path;
   bool quiet = false, even_only = false;
+  std::string image, out;
+  double tilt = 30, pan = 0;
   po::options_description desc("Options");
   cli::add_standard_options(desc, standard);
   desc.add_options()("seed", po::value(&o.seed)->default_value(o.seed), "the test scenes (draw a fresh one for a report)")
@@ -29,6 +65,11 @@ int free_space_main(int argc, char** argv) {
        "a truth cell is free with at least this share of clear carpet and no object's footprint")
       ("model", po::value(&o.model_path)->value_name("FILE"), "score this floor model instead of capturing one")
       ("even-only", po::bool_switch(&even_only), "skip the uneven-light conditions")
+      ("image", po::value(&image)->value_name("FILE"),
+       "instead: run the stage on this one image (with --model, --tilt, --pan) and draw its grid to --out")
+      ("tilt", po::value(&tilt)->default_value(tilt), "--image: the head's tilt, degrees")
+      ("pan", po::value(&pan)->default_value(pan), "--image: the head's pan, degrees")
+      ("out", po::value(&out)->value_name("FILE"), "--image: where to draw the grid (PNG)")
       ("json", po::value(&json_path)->value_name("FILE"), "also write the figures as JSON (- for stdout, then no table)")
       ("quiet", po::bool_switch(&quiet), "no progress on stderr");
   po::variables_map vm;
@@ -41,6 +82,7 @@ int free_space_main(int argc, char** argv) {
     return *code;
   }
   try {
+    if (!image.empty()) return one_image(o, image, pan, tilt, out);
     o.uneven = !even_only;
     const Progress progress = [&](const std::string& what, std::uint32_t n, std::uint32_t all) {
       if (!quiet) std::fprintf(stderr, "free-space: %s %u/%u\n", what.c_str(), n, all);

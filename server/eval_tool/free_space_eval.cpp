@@ -103,18 +103,6 @@ ConditionResult run_condition(const FreeSpaceEvalOptions& o, const FloorModel& m
     stage.process(ctx);
     r.counts.stage_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     score(ctx.out, truth, o.min_clear, r.counts);
-    if (std::getenv("FS_SAVE") && std::to_string(i) == std::getenv("FS_SAVE")) {
-      cv::Mat vis = f.image.clone();
-      const std::string& cells = ctx.out.free_space().cells();
-      for (int k = 0; k < grid.count(); ++k) {
-        const cv::Rect rc = grid.cell(k / grid.cols(), k % grid.cols());
-        const cv::Scalar col = cells[static_cast<std::size_t>(k)] == 1 ? cv::Scalar(0, 255, 0) : cells[static_cast<std::size_t>(k)] == 0 ? cv::Scalar(0, 0, 255) : cv::Scalar(128, 128, 128);
-        cv::rectangle(vis, rc, col, truth.free(k, o.min_clear) ? 1 : 3);
-        const auto& m = stage.last_match();
-        cv::putText(vis, cv::format("%.2f %.3f", m.normalised[static_cast<std::size_t>(k)], m.outliers[static_cast<std::size_t>(k)]), rc.tl() + cv::Point(2, 12), cv::FONT_HERSHEY_PLAIN, 0.8, col);
-      }
-      cv::imwrite("/tmp/fs_" + r.name.substr(0, 3) + ".png", vis);
-    }
     if (std::getenv("FS_CELLS")) {
       const auto& m = stage.last_match();
       const std::string& cells = ctx.out.free_space().cells();
@@ -169,12 +157,12 @@ LightingResult lighting_run(const FreeSpaceEvalOptions& o, const FloorModel& mod
   oo.config.lighting.enabled = adapt;
   freespace::FreeSpaceStage stage(oo.config, model, o.intrinsics, o.head, "");
   LightingResult r;
-  r.name = std::string(step ? "step 780 -> 640 lux" : "ramp 780 -> 570 lux") + (adapt ? ", adaptation on" : ", adaptation off");
+  r.name = std::string(step ? "step 970 -> 570 lux" : "ramp 970 -> 570 lux") + (adapt ? ", adaptation on" : ", adaptation off");
   const int frames = 300, tenth = frames / 10;
   const sim::World w = sim::clear_floor_world(o.seed + 4242, 36);
   for (int i = 0; i < frames; ++i) {
     sim::RenderOptions ro;
-    ro.lux = step ? (i < frames / 2 ? 780 : 640) : 780 - (780 - 570) * static_cast<double>(i) / (frames - 1);
+    ro.lux = step ? (i < frames / 2 ? 970 : 570) : 970 - (970 - 570) * static_cast<double>(i) / (frames - 1);
     const sim::RenderedFrame f = renderer.render(w, ro, static_cast<std::uint64_t>(i) + 1);
     pipeline::FrameContext ctx = context_of(f, static_cast<std::uint64_t>(i));
     stage.process(ctx);

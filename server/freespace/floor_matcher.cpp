@@ -76,7 +76,10 @@ void FloorMatcher::follow_light(const std::vector<float>& level, const FloorBank
     now += level[i];
     expected += applied_ * bank.intensity(static_cast<int>(i) / grid.cols(), static_cast<int>(i) % grid.cols());
   }
-  if (expected <= 0) return;
+  if (expected <= 0) {
+    m.held = true;  // no free cell to follow the light in
+    return;
+  }
   if (std::fabs(now - expected) <= settings_.sensitivity * expected) gain_ = applied_ * now / expected;  // from the next frame
   else m.held = true;
 }
@@ -121,12 +124,17 @@ MatchResult FloorMatcher::match(const cv::Mat& image, const FloorBank& bank, con
   MatchResult m;
   std::vector<float> level, floor_sad;
   sums(image, bank, grid, m, floor_sad, level);
-  if (settings_.enabled && fresh) {
+  const bool none_free = !last.empty() && std::none_of(last.begin(), last.end(), [](Cell c) { return c == Cell::kFree; });
+  if (fresh) stuck_ = 0;
+  m.relocked = stuck_ >= std::max<std::uint32_t>(1, settings_.relock_frames);
+  if (settings_.enabled && (fresh || m.relocked)) {
+    stuck_ = 0;
     gain_ = first_gain(image, bank, grid);
     build_templates(bank, grid);
     sums(image, bank, grid, m, floor_sad, level);
   } else if (settings_.enabled) {
     follow_light(level, bank, grid, last, m);
+    stuck_ = m.held || none_free ? stuck_ + 1 : 0;
   }
   m.gain = applied_;
   m.normalised.assign(m.sad.size(), kNaN);

@@ -9,11 +9,14 @@
 // is how a camera's brightness changes), a larger one (a sudden step, a
 // shadow) is not followed. The first frame after a reset takes the gain
 // from the median over the cells whose colour is the carpet's at another
-// brightness, so a model captured in other light starts right. Each byte is matched with the carpet's template or the
+// brightness, so a model captured in other light starts right; so does a
+// frame after `relock_frames` in a row that were not followed or had no
+// free cell, so a change of light that lasts is taken up in the end. Each byte is matched with the carpet's template or the
 // lines' paint, whichever is nearer, so lines (floor) do not make a cell
 // occupied; and the bytes that differ more than clear floor ever does are
 // counted, so a small object is not lost in the carpet's texture.
 
+#include <cstdint>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -26,7 +29,8 @@ namespace percept::freespace {
 
 struct LightingSettings {
   bool enabled = true;
-  double sensitivity = 0.03;  // largest change of intensity followed from one frame to the next, as a share
+  double sensitivity = 0.06;  // largest difference of intensity from the templates that is followed, as a share
+  std::uint32_t relock_frames = 30;  // after this many frames in a row not followed or with no free cell, start afresh
 };
 
 struct MatchResult {
@@ -35,7 +39,8 @@ struct MatchResult {
   std::vector<float> outliers;    // share of the cell's bytes beyond the clear-floor cut; NaN where not evaluated
   std::vector<float> carpet_outliers;  // the same against the carpet alone
   double gain = 1;                // the light now over that at capture
-  bool held = false;              // the light changed more than the sensitivity: not followed
+  bool held = false;              // the light changed more than the sensitivity, or no cell was free: not followed
+  bool relocked = false;          // the gain was taken afresh after relock_frames
 };
 
 class FloorMatcher {
@@ -63,6 +68,7 @@ class FloorMatcher {
   LightingSettings settings_;
   const FloorBank* bank_ = nullptr;
   double gain_ = 1, applied_ = 0;
+  std::uint32_t stuck_ = 0;  // frames in a row not followed or with no free cell
   double cut_margin_ = 1;
   std::vector<cv::Mat> templates_, lows_, highs_;  // per cell, at gain applied_
   std::vector<std::uint8_t> cuts_;

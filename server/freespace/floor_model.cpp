@@ -42,12 +42,14 @@ void put_matrix(std::string& out, const cv::Mat& m, int rows, int cols, int type
   }
 }
 
-bool take_matrix(Reader& in, cv::Mat& m, int rows, int cols, int type = CV_32F) {
+enum class Take { kOk, kShort, kBadValue };
+
+Take take_matrix(Reader& in, cv::Mat& m, int rows, int cols, int type = CV_32F) {
   m.create(rows, cols, type);
   for (int r = 0; r < rows; ++r) {
-    if (!in.take(m.ptr<float>(r), sizeof(float) * static_cast<std::size_t>(cols * m.channels()))) return false;
+    if (!in.take(m.ptr<float>(r), sizeof(float) * static_cast<std::size_t>(cols * m.channels()))) return Take::kShort;
   }
-  return cv::checkRange(m, true, nullptr, 0, 1e12);
+  return cv::checkRange(m, true, nullptr, 0, 1e12) ? Take::kOk : Take::kBadValue;
 }
 
 Result<FloorBank> take_bank(Reader& in, const FloorModel& m, int index) {
@@ -81,9 +83,10 @@ Result<FloorBank> take_bank(Reader& in, const FloorModel& m, int index) {
     }
     b.templates[static_cast<std::size_t>(r)] = t;
   }
-  if (!take_matrix(in, b.expected_sad, m.rows, m.cols) || !take_matrix(in, b.colour, m.rows, m.cols, CV_32FC3) ||
-      !take_matrix(in, b.cut, m.rows, m.cols)) {
-    return in.at >= in.s.size() ? cut() : bad("bad_value", fmt::format("bank {}: a value is not a number", index), in.at);
+  for (auto [mat, type] : {std::pair{&b.expected_sad, CV_32F}, std::pair{&b.colour, CV_32FC3}, std::pair{&b.cut, CV_32F}}) {
+    const Take t = take_matrix(in, *mat, m.rows, m.cols, type);
+    if (t == Take::kShort) return cut();
+    if (t == Take::kBadValue) return bad("bad_value", fmt::format("bank {}: a value is negative or not a number", index), in.at);
   }
   return b;
 }

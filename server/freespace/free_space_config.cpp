@@ -6,6 +6,9 @@ void FreeSpaceConfig::register_all(settings::Registry& r) {
   r.add("free_space.enabled", &enabled,
         "find free floor by template matching (seed 001); needs a floor model, see --capture-floor");
   r.add("free_space.model", &model, "floor template file; a relative path is in the models folder");
+  r.add("free_space.capture_at_start", &capture_at_start,
+        "capture the floor model from the first images (the floor in view must be clear) and save it to "
+        "free_space.model; also perceptd --capture-floor or the (capture_floor) command");
   r.add("free_space.rows", &rows, "grid rows (the paper: 7)");
   r.add("free_space.cols", &cols, "grid columns (the paper: 8)");
   r.add("free_space.tilt_tolerance_deg", &tilt_tolerance_deg,
@@ -25,7 +28,10 @@ void FreeSpaceConfig::register_all(settings::Registry& r) {
         "a cell with a larger share of outlier bytes is occupied (0.005: a ball of 2 cm radius at 2.5 m)");
   r.add("free_space.lighting.enabled", &lighting.enabled, "follow slow changes of light (eq. 12-14)");
   r.add("free_space.lighting.sensitivity", &lighting.sensitivity,
-        "largest change of the free floor's intensity followed from one frame to the next, as a share (eq. 13)");
+        "largest difference of the free floor's intensity from what the templates expect that is followed, as a share (eq. 13): slow changes stay within it, a sudden step does not");
+  r.add("free_space.lighting.relock_frames", &lighting.relock_frames,
+        "after this many frames in a row whose light was not followed or that had no free cell, the templates' "
+        "brightness is taken afresh from the cells of carpet colour (a change that lasts)");
   r.add("free_space.max_speed_cm_s", &max_speed_cm_s, "suggested speed with the whole centre column free (eq. 4)");
   r.add("free_space.voting.frames", &voting.frames, "frames the suggested motion is voted over (1: no filter)");
   r.add("free_space.voting.sector_deg", &voting.sector_deg, "headings within one sector of this width vote alike");

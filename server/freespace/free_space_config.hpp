@@ -15,6 +15,7 @@ namespace percept::freespace {
 struct FreeSpaceConfig {
   bool enabled = false;
   std::string model = "floor.percept";  // the floor templates; relative paths are in the models folder
+  bool capture_at_start = false;        // capture the floor from the first images (and save the model)
   std::uint32_t rows = 7, cols = 8;     // the paper's 8 columns x 7 rows
   double tilt_tolerance_deg = 3;        // use a bank captured this close to the head's tilt, else unknown
   double max_range_cm = 250;            // a row whose floor is farther has no template

@@ -79,6 +79,7 @@ void FreeSpaceStage::capture(const pipeline::FrameContext& ctx) {
 void FreeSpaceStage::evaluate(pipeline::FrameContext& ctx, const FloorBank& bank, const std::vector<Cell>& last) {
   last_match_ = matcher_.match(ctx.camera.image, bank, grid_, last, config_.threshold.cut_margin);
   if (last_match_.held) ++held_;
+  if (last_match_.relocked) ++relocks_;
   const Classified c = classify(last_match_.normalised, last_match_.outliers, bank.spread, config_.threshold);
   cells_ = c.cells;
   // A free cell with pixels that are not carpet: a line, or something of a colour between carpet and paint.
@@ -139,12 +140,12 @@ void FreeSpaceStage::reset() {
 }
 
 FreeSpaceFigures FreeSpaceStage::figures() const {
-  return {frames_, evaluated_, no_bank_, bad_image_, held_, captures_, capture_errors_, free_, occupied_, paint_checks_};
+  return {frames_, evaluated_, no_bank_, bad_image_, held_, captures_, capture_errors_, free_, occupied_, paint_checks_, relocks_};
 }
 
 std::string status_figures(const FreeSpaceFigures& f) {
-  return fmt::format(" free={}/{} fs_no_bank={} fs_held={} fs_captures={}", f.free_cells,
-                     f.free_cells + f.occupied_cells, f.no_bank, f.lighting_held, f.captures);
+  return fmt::format(" free={}/{} fs_no_bank={} fs_held={} fs_relocks={} fs_captures={}", f.free_cells,
+                     f.free_cells + f.occupied_cells, f.no_bank, f.lighting_held, f.relocks, f.captures);
 }
 
 }  // namespace percept::freespace

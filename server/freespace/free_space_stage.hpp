@@ -31,6 +31,7 @@ struct FreeSpaceFigures {
   std::uint64_t captures = 0, capture_errors = 0;
   std::uint64_t free_cells = 0, occupied_cells = 0;  // of the last frame
   std::uint64_t paint_checks = 0;   // cells checked for lines (paint_check.hpp)
+  std::uint64_t relocks = 0;        // the light taken afresh after lighting.relock_frames
 };
 
 class FreeSpaceStage final : public pipeline::Stage {
@@ -72,7 +73,7 @@ class FreeSpaceStage final : public pipeline::Stage {
   std::vector<cv::Mat> capture_images_;
   double capture_tilt_ = 0;
   std::atomic<std::uint64_t> frames_{0}, evaluated_{0}, no_bank_{0}, bad_image_{0}, held_{0}, captures_{0},
-      capture_errors_{0}, free_{0}, occupied_{0}, paint_checks_{0};
+      capture_errors_{0}, free_{0}, occupied_{0}, paint_checks_{0}, relocks_{0};
 };
 
 // The stage's figures for the status line: " free=30/56 fs_no_bank=0 ...".

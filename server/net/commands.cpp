@@ -119,8 +119,16 @@ Result<Command> parse_text_command(std::string_view line, const sexp::Limits& li
   if (h == "unsubscribe") return bad("(unsubscribe) takes no arguments");
   if (h == "head") return parse_head(v);
   if (h == "ping") return parse_ping(v);
+  if (h == "capture_floor") {
+    const auto& it = v.items();
+    if (it.size() == 1 || (it.size() == 2 && it[1].is_string())) {
+      return Command{CaptureFloorCommand{it.size() == 2 ? it[1].text() : std::string()}};
+    }
+    return bad("(capture_floor [\"token\"]) takes an optional string");
+  }
   return ParseError{std::string(kErrUnknownCommand),
-                    "not a command: expected (subscribe ...), (unsubscribe), (head <pan> <tilt>) or (ping <n>)", 0};
+                    "not a command: expected (subscribe ...), (unsubscribe), (head <pan> <tilt>), (ping <n>) or "
+                    "(capture_floor)", 0};
 }
 
 Result<Command> from_proto(const v1::ClientCommand& c) {
@@ -150,6 +158,7 @@ Result<Command> from_proto(const v1::ClientCommand& c) {
       if (!std::isfinite(c.head().pan_deg()) || !std::isfinite(c.head().tilt_deg())) return bad("head angles must be finite");
       return Command{HeadCommand{c.head().pan_deg(), c.head().tilt_deg(), c.head().token()}};
     case v1::ClientCommand::kPing: return Command{PingCommand{c.ping().nonce(), c.ping().t_client_us()}};
+    case v1::ClientCommand::kCaptureFloor: return Command{CaptureFloorCommand{c.capture_floor().token()}};
     case v1::ClientCommand::COMMAND_NOT_SET: break;
   }
   return ParseError{std::string(kErrUnknownCommand), "a ClientCommand with no command set", 0};
@@ -160,7 +169,8 @@ std::string_view command_name(const Command& c) {
     case 0: return "subscribe";
     case 1: return "unsubscribe";
     case 2: return "head";
-    default: return "ping";
+    case 3: return "ping";
+    default: return "capture_floor";
   }
 }
 

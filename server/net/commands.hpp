@@ -41,7 +41,11 @@ struct PingCommand {
   std::int64_t t_client_us = 0;
 };
 
-using Command = std::variant<SubscribeCommand, UnsubscribeCommand, HeadCommand, PingCommand>;
+struct CaptureFloorCommand {
+  std::string token;
+};
+
+using Command = std::variant<SubscribeCommand, UnsubscribeCommand, HeadCommand, PingCommand, CaptureFloorCommand>;
 
 inline constexpr std::string_view kErrUnknownCommand = "unknown_command";
 inline constexpr std::string_view kErrBadArgument = "bad_argument";
@@ -49,7 +53,7 @@ inline constexpr std::string_view kErrBadArgument = "bad_argument";
 // One text line (without its newline).
 Result<Command> parse_text_command(std::string_view line, const sexp::Limits& limits);
 Result<Command> from_proto(const v1::ClientCommand& command);
-// "subscribe", "unsubscribe", "head" or "ping": the name acknowledged.
+// "subscribe", "unsubscribe", "head", "ping" or "capture_floor": the name acknowledged.
 std::string_view command_name(const Command& command);
 
 }  // namespace percept::net

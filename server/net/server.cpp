@@ -121,6 +121,12 @@ std::string Server::handle(std::uint64_t client, Wire wire, const Command& c, co
     }
     const std::string_view moved = head_ ? head_(h->pan_deg, h->tilt_deg) : kErrNoLink;
     if (!moved.empty()) return error_reply(wire, moved, "perceptd has no firmware link to move the head with");
+  } else if (const auto* f = std::get_if<CaptureFloorCommand>(&c)) {
+    if (sender) return error_reply(wire, kErrBadArgument, "capture_floor comes over TCP (the lease is per connection)");
+    const std::string_view err = lease_.request(client, f->token, monotonic_now_us());
+    if (!err.empty()) return error_reply(wire, err, "capture_floor needs the head's lease (net.head_token, one controller)");
+    const std::string_view started = floor_ ? floor_() : kErrNoFreeSpace;
+    if (!started.empty()) return error_reply(wire, started, "free space is off (free_space.enabled) or has no camera");
   } else if (const auto* p = std::get_if<PingCommand>(&c)) {
     return pong_reply(wire, p->nonce, p->t_client_us, monotonic_now_us());
   }

@@ -26,6 +26,7 @@
 namespace percept::net {
 
 inline constexpr std::string_view kErrNoLink = "no_link";
+inline constexpr std::string_view kErrNoFreeSpace = "no_free_space";
 inline constexpr std::string_view kErrTooManyClients = "too_many_clients";
 
 struct ServerFigures {
@@ -39,7 +40,12 @@ class Server {
   // Moves the head; returns an error code (kErrNoLink) or empty on success.
   using HeadHandler = std::function<std::string_view(double pan_deg, double tilt_deg)>;
 
+  // Starts a floor capture; returns an error code or empty on success.
+  using FloorHandler = std::function<std::string_view()>;
+
   Server(boost::asio::io_context& io, NetConfig config, std::uint32_t robot_id, HeadHandler head);
+  // Before start(): what (capture_floor) does; without one it is refused.
+  void set_floor_capture(FloorHandler handler) { floor_ = std::move(handler); }
   ~Server();
   // Binds every listener; throws std::runtime_error naming the address.
   void start();
@@ -87,6 +93,7 @@ class Server {
   bool stopped_ = false;
 
   std::atomic<std::uint64_t> clients_{0}, connections_{0}, refused_{0}, stalled_{0};
+  FloorHandler floor_;
   std::atomic<std::uint64_t> frames_{0}, encodings_{0}, drops_{0}, bad_commands_{0}, head_commands_{0};
 };
 

@@ -30,6 +30,7 @@ void Config::register_all(settings::Registry& r) {
   r.add("robot.pose.heading_deg", &pose_heading_deg, "that pose: heading, 0 along x, positive left, degrees");
   sim.register_all(r, "sim.");
   vision.register_all(r);
+  free_space.register_all(r);
   calibration.register_all(r);
   ir_mounts.register_all(r, "robot.ir_mount.");
   fusion.register_all(r, "fusion.");

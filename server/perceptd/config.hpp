@@ -6,6 +6,7 @@
 #include <string>
 
 #include "camera/head_geometry.hpp"
+#include "freespace/free_space_config.hpp"
 #include "fusion/fusion_config.hpp"
 #include "link/link_config.hpp"
 #include "net/net_config.hpp"
@@ -45,6 +46,7 @@ struct Config {
   robot::IrGeometry ir_mounts;  // robot.ir_mount.*: this robot's IR sensors S1..S5
   fusion::FusionConfig fusion;  // fusion.*
   tracking::TrackingConfig tracking;
+  freespace::FreeSpaceConfig free_space;  // free_space.*
   net::NetConfig net;  // net.*, commands.*
 
   // Registers every field; the registry keeps pointers into this object.

@@ -31,7 +31,9 @@ int main(int argc, char** argv) {
                      "stop this many seconds after start-up (the \"ready\" line); 0 runs until SIGINT or SIGTERM")
       ("sim", po::value(&sim)->implicit_value("demo")->value_name("SCENARIO"),
        "run on the built-in simulated robot: the firmware in simavr and the simulated camera\n"
-       "(SCENARIO: a YAML file; default: the built-in demo)");
+       "(SCENARIO: a YAML file; default: the built-in demo)")
+      ("capture-floor", "turn free space on and capture its floor model from the first images (the floor in\n"
+                        "view must be clear), saved to free_space.model");
 
   po::variables_map vm;
   if (auto code = cli::parse(argc, argv, "perceptd",
@@ -42,6 +44,10 @@ int main(int argc, char** argv) {
     return *code;
   }
 
+  if (vm.count("capture-floor")) {
+    config.free_space.enabled = true;
+    config.free_space.capture_at_start = true;
+  }
   if (vm.count("sim")) {
     config.capture_source = "sim";
     config.sim.scenario = sim;

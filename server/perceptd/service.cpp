@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <thread>
@@ -12,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "calibration/calibration_stage.hpp"
+#include "freespace/free_space_stage.hpp"
 #include "fusion/fusion_stage.hpp"
 #include "net/metrics_http.hpp"
 #include "net/server.hpp"
@@ -82,11 +84,12 @@ class Running {
     if (config_.net.enabled) start_network();
   }
 
-  // detect -> calibrate -> fuse -> track (docs/pipeline.md).
+  // detect -> free space -> calibrate -> fuse -> track (docs/pipeline.md).
   void add_stages() {
     auto v = std::make_unique<vision::VisionStage>(config_.vision, sources_.intrinsics(), config_.head);
     vision_ = v.get();
     stages_.add(std::move(v), config_.vision.enabled);
+    if (config_.free_space.enabled) add_free_space();
     auto c = std::make_unique<calibration::CalibrationStage>(config_.calibration, config_.camera, config_.head,
                                                              vision_->models_dir());
     calibration_ = c.get();
@@ -97,6 +100,25 @@ class Running {
     auto t = std::make_unique<tracking::TrackStage>(config_.tracking, sources_.intrinsics(), config_.head);
     tracking_ = t.get();
     stages_.add(std::move(t), config_.tracking.enabled);
+  }
+
+  // The floor model is read now, so a missing or mismatched file stops
+  // perceptd at start with its reason (unless a capture will make it).
+  void add_free_space() {
+    const auto& fs = config_.free_space;
+    std::filesystem::path path(fs.model);
+    if (path.is_relative()) path = std::filesystem::path(vision_->models_dir()) / path;
+    freespace::FloorModel model;
+    if (!fs.capture_at_start || std::filesystem::exists(path)) {
+      auto m = freespace::load_floor_model(path.string());
+      if (!m) throw std::runtime_error(m.error().message);
+      model = std::move(m).value();
+    }
+    auto f = std::make_unique<freespace::FreeSpaceStage>(fs, std::move(model), sources_.intrinsics(), config_.head,
+                                                          path.string());
+    free_space_ = f.get();
+    if (fs.capture_at_start) f->request_capture();
+    stages_.add(std::move(f), true);
   }
 
   RunStats run(double duration_s) {
@@ -130,6 +152,11 @@ class Running {
   void start_network() {
     server_ = std::make_unique<net::Server>(io_, config_.net, config_.robot_id, [this](double pan, double tilt) {
       return sources_.move_head(pan, tilt);
+    });
+    server_->set_floor_capture([this]() -> std::string_view {
+      if (!free_space_) return net::kErrNoFreeSpace;
+      free_space_->request_capture();
+      return {};
     });
     server_->start();
     const auto& m = config_.net.multicast;
@@ -208,6 +235,7 @@ class Running {
       out += fmt::format(" fused={} fused_ir={} ir_obstacles={} fusion_bad={}", f.objects, f.with_ir, f.ir_obstacles, f.bad_inputs);
     }
     if (tracking_ && config_.tracking.enabled) out += tracking::status_figures(tracking_->figures());
+    if (free_space_) out += freespace::status_figures(free_space_->figures());
     return out;
   }
 
@@ -252,6 +280,7 @@ class Running {
   calibration::CalibrationStage* calibration_ = nullptr;
   fusion::FusionStage* fusion_ = nullptr;
   tracking::TrackStage* tracking_ = nullptr;
+  freespace::FreeSpaceStage* free_space_ = nullptr;
   std::unique_ptr<net::Server> server_;
   std::unique_ptr<net::MetricsHttp> metrics_;
   asio::signal_set signals_;

@@ -6,6 +6,7 @@
 //   percept-train svm      ...   (the SVM stage and team classifier again, on the cascade already in --out)
 //   percept-train calibration --placements CSV --out DIR   (calibration_command.cpp)
 //   percept-train camera --images DIR --board 9x6           (camera_command.cpp)
+//   percept-train floor --images DIR --out FILE             (floor_command.cpp)
 // Writes DIR/cascade.xml (OpenCV's format: cv::CascadeClassifier loads it),
 // DIR/svm.yml.gz (the SVM last stage, trained on the cascade's false alarms
 // in the training images), DIR/team.yml.gz (when the objects carry two or more
@@ -213,6 +214,7 @@ void train_team(const train::TrainingSet& set, const TrainSettings& s, const std
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "calibration") return train::calibration_main(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "camera") return train::camera_main(argc - 1, argv + 1);
+  if (argc > 1 && std::string(argv[1]) == "floor") return train::floor_main(argc - 1, argv + 1);
   TrainSettings ts;
   settings::Registry registry;
   ts.register_all(registry);
@@ -231,7 +233,8 @@ int main(int argc, char** argv) {
   if (auto code = cli::parse(argc, argv, "percept-train",
                              "Trains detector models from a PASCAL VOC dataset.\n"
                              "Usage: percept-train detector|cascade|svm|team --dataset DIR --class NAME --out DIR\n"
-                             "       percept-train calibration --help; percept-train camera --help",
+                             "       percept-train calibration --help; percept-train camera --help;\n"
+                             "       percept-train floor --help",
                              desc, standard, registry, vm, &pos)) {
     return *code;
   }

@@ -81,6 +81,12 @@ if(PERCEPT_SANITIZE STREQUAL "thread")
   gtest_discover_tests(percept_thread_tests TEST_PREFIX "Threads." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
 endif()
 # Calibration: its methods, training, stage and scoring.
+add_executable(percept_freespace_tests freespace/sad_test.cpp freespace/classify_motion_test.cpp
+               freespace/floor_model_test.cpp freespace/stage_scene_test.cpp)
+target_link_libraries(percept_freespace_tests PRIVATE percept_freespace percept_render percept_world percept_opencv
+                      GTest::gtest_main percept_warnings)
+gtest_discover_tests(percept_freespace_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
 add_executable(percept_calibration_tests calibration/placement_test.cpp calibration/svr_test.cpp
                calibration/methods_test.cpp calibration/stage_test.cpp calibration/intrinsics_fit_test.cpp
                calibration/calibration_eval_test.cpp)

@@ -84,6 +84,11 @@ std::string to_text(const v1::ClientCommand& command) {
     case v1::ClientCommand::kPing:
       w.open("ping").unsigned_integer(command.ping().nonce()).integer(command.ping().t_client_us()).close();
       break;
+    case v1::ClientCommand::kCaptureFloor:
+      w.open("capture_floor");
+      if (!command.capture_floor().token().empty()) w.string(command.capture_floor().token());
+      w.close();
+      break;
     case v1::ClientCommand::COMMAND_NOT_SET:
       break;
   }
