@@ -29,3 +29,6 @@ target_link_libraries(fanout_bench PRIVATE percept_net percept_net_probe percept
 
 add_executable(fusion_bench fusion_bench.cpp)
 target_link_libraries(fusion_bench PRIVATE percept_fusion percept_fuzzylite_oracle benchmark::benchmark percept_warnings)
+
+add_executable(free_space_bench free_space_bench.cpp)
+target_link_libraries(free_space_bench PRIVATE percept_freespace percept_render percept_world percept_opencv percept_warnings)

@@ -35,6 +35,7 @@ FloorModel capture_model(const FreeSpaceEvalOptions& o, bool uneven, const Progr
     freespace::CaptureInput in;
     in.tilt_deg = tilt;
     in.polynomial_degree = static_cast<int>(o.config.polynomial_degree);
+    in.row_step = static_cast<int>(o.config.row_step);
     in.row_has_floor = freespace::rows_with_floor(renderer.camera(), o.head, grid, 0, tilt, o.config.max_range_cm);
     for (std::uint32_t i = 0; i < std::max<std::uint32_t>(1, o.config.capture_frames); ++i, ++k) {
       const std::uint64_t seed = sim::dataset_image_seed(o.capture_seed, k);

@@ -131,14 +131,17 @@ void collect_paint(const cv::Mat& cell, const cv::Mat& templ, const cv::Vec3f& c
 
 namespace {
 
-// How often each byte's distance from the floor box occurs.
-void box_histogram(const cv::Mat& cell, const cv::Mat& lo, const cv::Mat& hi, std::array<std::uint64_t, 256>& h) {
-  const int bytes = cell.cols * cell.channels();
+// How often each byte's distance from the floor box (template to paint) occurs.
+void box_histogram(const cv::Mat& cell, const cv::Mat& templ, const std::optional<cv::Vec3b>& paint,
+                   std::array<std::uint64_t, 256>& h) {
+  const int bytes = cell.cols * 3;
   for (int y = 0; y < cell.rows; ++y) {
     const std::uint8_t* a = cell.ptr(y);
-    const std::uint8_t* l = lo.ptr(y);
-    const std::uint8_t* u = hi.ptr(y);
-    for (int i = 0; i < bytes; ++i) ++h[static_cast<std::size_t>(a[i] < l[i] ? l[i] - a[i] : a[i] > u[i] ? a[i] - u[i] : 0)];
+    const std::uint8_t* t = templ.ptr(y);
+    for (int i = 0; i < bytes; ++i) {
+      const int p = paint ? (*paint)[i % 3] : t[i], lo = std::min<int>(t[i], p), hi = std::max<int>(t[i], p);
+      ++h[static_cast<std::size_t>(a[i] < lo ? lo - a[i] : a[i] > hi ? a[i] - hi : 0)];
+    }
   }
 }
 
@@ -162,8 +165,8 @@ float paint_cut(const std::vector<cv::Mat>& images, const grid::CellGrid& grid, 
       const PaintFit fit(carpet, b.paint.mul(carpet));
       for (const auto& im : images) {
         const cv::Mat cell = im(grid.cell(r, c));
-        for (int y = 0; y < cell.rows; y += 2) {
-          for (int x = 0; x < cell.cols; x += 2) {
+        for (int y = 0; y < cell.rows; y += 3) {
+          for (int x = 0; x < cell.cols; x += 3) {
             ++hist[static_cast<std::size_t>(std::min(255.f, fit.residual(cell.at<cv::Vec3b>(y, x))))];
           }
         }
@@ -189,6 +192,7 @@ Result<FloorBank> capture_bank(const CaptureInput& in, const grid::CellGrid& gri
   }
   FloorBank b;
   b.tilt_deg = in.tilt_deg;
+  b.row_step = std::clamp(in.row_step, 1, 16);
   b.templates.resize(static_cast<std::size_t>(grid.rows()));
   cv::Mat raw = cv::Mat::zeros(grid.rows(), grid.cols(), CV_32F), use = cv::Mat::zeros(grid.rows(), grid.cols(), CV_8U);
   b.colour = cv::Mat::zeros(grid.rows(), grid.cols(), CV_32FC3);
@@ -221,13 +225,12 @@ Result<FloorBank> capture_bank(const CaptureInput& in, const grid::CellGrid& gri
     if (!in.row_has_floor[static_cast<std::size_t>(r)]) continue;
     for (int c = 0; c < grid.cols(); ++c) {
       const cv::Mat t = b.cell_template(r, c, 1.0);
-      cv::Mat lo, hi;
-      b.cell_box(r, c, 1.0, lo, hi);
+      const auto paint_colour = b.cell_paint(r, c, 1.0);
       std::vector<float> d;
       std::array<std::uint64_t, 256> hist{};
       for (const auto& im : in.images) {
-        d.push_back(static_cast<float>(cell_sums(im(grid.cell(r, c)), t, lo, hi, 255).floor_sad));
-        box_histogram(im(grid.cell(r, c)), lo, hi, hist);
+        d.push_back(static_cast<float>(cell_sums(im(grid.cell(r, c)), t, paint_colour, 255, b.row_step).floor_sad));
+        box_histogram(im(grid.cell(r, c)), t, paint_colour, hist);
       }
       b.cut.at<float>(r, c) = quantile(hist, 0.999);
       raw.at<float>(r, c) = std::max(1.f, median(d));

@@ -23,6 +23,7 @@ struct CaptureInput {
   double tilt_deg = 0;
   std::vector<bool> row_has_floor;  // per grid row: its centre patch shows floor within range
   int polynomial_degree = 2;        // of E over the image; 0: each cell's own median
+  int row_step = 2;                 // E of every row_step-th row; the stage matches the same rows
 };
 
 // An error when there is no image, an image of another size or type, or no

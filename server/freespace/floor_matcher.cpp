@@ -15,6 +15,9 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 // A cell is the carpet at another brightness when its channels' ratios to
 // the captured colour agree within this factor (a wall or a robot's do not).
 constexpr double kCarpetCast = 1.15;
+// The cells' templates are made again when the gain has moved this much
+// (a 1.5 % change is 2 grey levels of the carpet, under its texture's noise).
+constexpr double kRebuildGain = 0.015;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 1;
@@ -26,22 +29,22 @@ double median(std::vector<double> v) {
 }  // namespace
 
 void FloorMatcher::build_templates(const FloorBank& bank, const grid::CellGrid& grid) {
-  if (bank_ == &bank && std::fabs(gain_ - applied_) < 0.004) return;
+  if (bank_ == &bank && std::fabs(gain_ - applied_) < kRebuildGain * applied_) return;
   const auto n = static_cast<std::size_t>(grid.count());
   templates_.resize(n);
-  lows_.resize(n);
-  highs_.resize(n);
+  paints_.resize(n);
   cuts_.resize(n);
   for (int r = 0; r < grid.rows(); ++r) {
     for (int c = 0; c < grid.cols(); ++c) {
       const auto i = static_cast<std::size_t>(r * grid.cols() + c);
-      templates_[i] = bank.cell_template(r, c, gain_);
-      bank.cell_box(r, c, gain_, lows_[i], highs_[i]);
+      bank.cell_template(r, c, gain_, templates_[i]);
+      paints_[i] = bank.cell_paint(r, c, gain_);
       cuts_[i] = static_cast<std::uint8_t>(std::clamp(cut_margin_ * gain_ * bank.cut.at<float>(r, c), 1.0, 255.0));
     }
   }
   applied_ = gain_;
   bank_ = &bank;
+  ++builds_;
 }
 
 void FloorMatcher::sums(const cv::Mat& image, const FloorBank& bank, const grid::CellGrid& grid, MatchResult& m,
@@ -56,8 +59,8 @@ void FloorMatcher::sums(const cv::Mat& image, const FloorBank& bank, const grid:
     if (!bank.row_has_floor(r)) continue;
     for (int c = 0; c < grid.cols(); ++c) {
       const std::size_t i = static_cast<std::size_t>(r * grid.cols() + c);
-      const CellSums s = cell_sums(image(grid.cell(r, c)), templates_[i], lows_[i], highs_[i], cuts_[i]);
-      const auto bytes = static_cast<float>(templates_[i].total() * 3);
+      const CellSums s = cell_sums(image(grid.cell(r, c)), templates_[i], paints_[i], cuts_[i], bank.row_step);
+      const auto bytes = static_cast<float>(s.bytes);
       m.sad[i] = static_cast<float>(s.sad);
       floor_sad[i] = static_cast<float>(s.floor_sad);
       m.outliers[i] = static_cast<float>(s.outliers) / bytes;
@@ -137,6 +140,7 @@ MatchResult FloorMatcher::match(const cv::Mat& image, const FloorBank& bank, con
     stuck_ = m.held || none_free ? stuck_ + 1 : 0;
   }
   m.gain = applied_;
+  m.template_builds = builds_;
   m.normalised.assign(m.sad.size(), kNaN);
   for (std::size_t i = 0; i < m.sad.size(); ++i) {
     const float e = bank.expected_sad.at<float>(static_cast<int>(i) / grid.cols(), static_cast<int>(i) % grid.cols());

@@ -17,6 +17,7 @@
 // counted, so a small object is not lost in the carpet's texture.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -41,6 +42,7 @@ struct MatchResult {
   double gain = 1;                // the light now over that at capture
   bool held = false;              // the light changed more than the sensitivity, or no cell was free: not followed
   bool relocked = false;          // the gain was taken afresh after relock_frames
+  std::uint64_t template_builds = 0;  // so far: the cells' templates made (a new bank or gain)
 };
 
 class FloorMatcher {
@@ -69,8 +71,10 @@ class FloorMatcher {
   const FloorBank* bank_ = nullptr;
   double gain_ = 1, applied_ = 0;
   std::uint32_t stuck_ = 0;  // frames in a row not followed or with no free cell
+  std::uint64_t builds_ = 0;
   double cut_margin_ = 1;
-  std::vector<cv::Mat> templates_, lows_, highs_;  // per cell, at gain applied_
+  std::vector<cv::Mat> templates_;  // per cell, at gain applied_
+  std::vector<std::optional<cv::Vec3b>> paints_;
   std::vector<std::uint8_t> cuts_;
 };
 

@@ -59,14 +59,14 @@ Result<FloorBank> take_bank(Reader& in, const FloorModel& m, int index) {
   std::uint8_t has[64];
   const auto cut = [&] { return bad("truncated", fmt::format("bank {} is cut short", index), in.at); };
   if (!in.take(&tilt, sizeof tilt) || !in.take(&spread, sizeof spread) || !in.take(&b.paint, sizeof b.paint) ||
-      !in.take(&b.paint_cut, sizeof b.paint_cut) ||
+      !in.take(&b.paint_cut, sizeof b.paint_cut) || !in.take(&b.row_step, sizeof b.row_step) ||
       !in.take(has, static_cast<std::size_t>(m.rows))) {
     return cut();
   }
   const bool paint_ok = std::isfinite(b.paint[0]) && std::isfinite(b.paint[1]) && std::isfinite(b.paint[2]) &&
                         b.paint[0] >= 0 && b.paint[1] >= 0 && b.paint[2] >= 0 && b.paint[0] < 1e3 &&
                         b.paint[1] < 1e3 && b.paint[2] < 1e3 && std::isfinite(b.paint_cut) &&
-                        b.paint_cut >= 0 && b.paint_cut < 1e4;
+                        b.paint_cut >= 0 && b.paint_cut < 1e4 && b.row_step >= 1 && b.row_step <= 16;
   if (!std::isfinite(tilt) || std::fabs(tilt) > 90 || !std::isfinite(spread) || spread < 0 || !paint_ok) {
     return bad("bad_value", fmt::format("bank {} has a tilt or spread out of range", index), in.at);
   }
@@ -88,37 +88,47 @@ Result<FloorBank> take_bank(Reader& in, const FloorModel& m, int index) {
     if (t == Take::kShort) return cut();
     if (t == Take::kBadValue) return bad("bad_value", fmt::format("bank {}: a value is negative or not a number", index), in.at);
   }
+  for (int i = 0; i < m.rows * m.cols; ++i) {  // E divides: a cell's is 0 (not evaluated) or a real SAD
+    const float e = b.expected_sad.at<float>(i / m.cols, i % m.cols);
+    if (e != 0 && e < 0.25f) return bad("bad_value", fmt::format("bank {}: E of cell {} is {}, under 0.25", index, i, e), in.at);
+  }
   return b;
 }
 
 }  // namespace
 
-cv::Mat FloorBank::cell_template(int row, int col, double gain) const {
+const cv::Scalar& FloorBank::template_mean(int row) const {
+  if (means_.size() != templates.size()) {
+    means_.clear();
+    for (const auto& t : templates) means_.push_back(t.empty() ? cv::Scalar() : cv::mean(t));
+  }
+  return means_[static_cast<std::size_t>(row)];
+}
+
+void FloorBank::cell_template(int row, int col, double gain, cv::Mat& out) const {
   const cv::Mat& t = templates[static_cast<std::size_t>(row)];
-  if (t.empty()) return {};
-  const cv::Scalar mean = cv::mean(t);
+  if (t.empty()) {
+    out.release();
+    return;
+  }
+  const cv::Scalar& mean = template_mean(row);
   const cv::Vec3f want = colour.at<cv::Vec3f>(row, col);
   cv::Scalar scale;
   for (int k = 0; k < 3; ++k) scale[k] = mean[k] > 0.5 ? gain * want[k] / mean[k] : gain;
-  cv::Mat out;
   cv::multiply(t, scale, out, 1.0, CV_8UC3);  // saturating
+}
+
+cv::Mat FloorBank::cell_template(int row, int col, double gain) const {
+  cv::Mat out;
+  cell_template(row, col, gain, out);
   return out;
 }
 
-void FloorBank::cell_box(int row, int col, double gain, cv::Mat& lo, cv::Mat& hi) const {
-  const cv::Mat t = cell_template(row, col, gain);
-  if (t.empty()) {
-    lo.release();
-    hi.release();
-    return;
-  }
-  cv::Mat p = t;
-  if (has_paint()) {
-    const cv::Vec3f v = paint.mul(colour.at<cv::Vec3f>(row, col)) * static_cast<float>(gain);
-    p = cv::Mat(t.size(), CV_8UC3, cv::Scalar(std::min(255.f, v[0]), std::min(255.f, v[1]), std::min(255.f, v[2])));
-  }
-  lo = cv::min(t, p);
-  hi = cv::max(t, p);
+std::optional<cv::Vec3b> FloorBank::cell_paint(int row, int col, double gain) const {
+  if (!has_paint()) return std::nullopt;
+  const cv::Vec3f v = paint.mul(colour.at<cv::Vec3f>(row, col)) * static_cast<float>(gain);
+  return cv::Vec3b(cv::saturate_cast<std::uint8_t>(v[0]), cv::saturate_cast<std::uint8_t>(v[1]),
+                   cv::saturate_cast<std::uint8_t>(v[2]));
 }
 
 double FloorBank::intensity(int row, int col) const {
@@ -152,6 +162,7 @@ std::string write_floor_model(const FloorModel& m) {
     put_bytes(out, &b.spread, sizeof b.spread);
     put_bytes(out, &b.paint, sizeof b.paint);
     put_bytes(out, &b.paint_cut, sizeof b.paint_cut);
+    put_bytes(out, &b.row_step, sizeof b.row_step);
     for (int r = 0; r < m.rows; ++r) out.push_back(b.row_has_floor(r) ? 1 : 0);
     for (int r = 0; r < m.rows; ++r) {
       if (!b.row_has_floor(r)) continue;

@@ -8,6 +8,7 @@
 // that (eq. 2); the floor's second colour, the lines' paint, if the captures
 // showed one; and how far the normalised values D/E of clear floor spread.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,15 +28,20 @@ struct FloorBank {
   cv::Mat cut;                     // rows x cols CV_32F, a byte difference clear floor exceeds 1 time in 1000
   float paint_cut = 0;             // a paint-fit residual (paint_check.hpp) clear floor exceeds 1 time in 1000
   float spread = 0;                // robust standard deviation of D/E on clear floor
+  mutable std::vector<cv::Scalar> means_;  // of the templates, filled by template_mean()
+  std::int32_t row_step = 2;       // E is of every row_step-th row of a cell, and so is each match
 
   bool row_has_floor(int row) const { return !templates[static_cast<std::size_t>(row)].empty(); }
+  // Each row template's mean B, G, R (computed on first use).
+  const cv::Scalar& template_mean(int row) const;
   bool has_paint() const { return paint[0] > 0; }
   // The template a cell is matched with: its row's, scaled per channel to
   // the cell's clear-floor colour times `gain` (the light now over then).
   cv::Mat cell_template(int row, int col, double gain) const;
-  // The floor's box for a cell, per byte: from the carpet's template or the
-  // paint, whichever is darker, to whichever is brighter; at `gain`.
-  void cell_box(int row, int col, double gain, cv::Mat& lo, cv::Mat& hi) const;
+  // The same into `out` (its buffer reused when it fits).
+  void cell_template(int row, int col, double gain, cv::Mat& out) const;
+  // The lines' paint colour in a cell, at `gain`; none when no paint was seen.
+  std::optional<cv::Vec3b> cell_paint(int row, int col, double gain) const;
   // A clear cell's mean byte value (all channels).
   double intensity(int row, int col) const;
 };

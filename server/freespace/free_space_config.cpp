@@ -17,6 +17,8 @@ void FreeSpaceConfig::register_all(settings::Registry& r) {
   r.add("free_space.capture_frames", &capture_frames, "images of clear floor one capture takes");
   r.add("free_space.polynomial_degree", &polynomial_degree,
         "degree of the polynomial fitted to the clear-floor SAD (eq. 2); 0: each cell's own median");
+  r.add("free_space.row_step", &row_step,
+        "a capture matches every row_step-th row of a cell (2: half the work; the model keeps it)");
   r.add("free_space.threshold.floor_k", &threshold.floor_k,
         "the threshold on D/E is at least 1 + floor_k x the clear-floor spread");
   r.add("free_space.threshold.ceiling_k", &threshold.ceiling_k,

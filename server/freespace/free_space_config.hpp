@@ -21,6 +21,7 @@ struct FreeSpaceConfig {
   double max_range_cm = 250;            // a row whose floor is farther has no template
   std::uint32_t capture_frames = 10;    // images of clear floor a capture takes at one tilt
   std::uint32_t polynomial_degree = 2;  // of the fitted E; 0: each cell's own median
+  std::uint32_t row_step = 2;           // a capture's cells are matched on every row_step-th row (kept in the model)
   ThresholdSettings threshold;
   LightingSettings lighting;
   double max_speed_cm_s = 50;           // eq. 4's max_speed

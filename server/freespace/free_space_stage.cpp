@@ -55,6 +55,7 @@ void FreeSpaceStage::capture(const pipeline::FrameContext& ctx) {
   in.tilt_deg = tilt;
   in.row_has_floor = rows_with_floor(camera_, head_, grid_, ctx.head ? ctx.head->pan_deg : 0, tilt, config_.max_range_cm);
   in.polynomial_degree = static_cast<int>(config_.polynomial_degree);
+  in.row_step = static_cast<int>(config_.row_step);
   capture_requested_ = false;
   auto bank = capture_bank(in, grid_);
   if (!bank) {

@@ -19,6 +19,9 @@ class PaintFit {
   // Sum over channels of what a*C + t*(P - C) leaves of the pixel, with a
   // and t clamped to their ranges.
   float residual(const cv::Vec3b& pixel) const;
+  const cv::Matx23f& pinv() const { return pinv_; }
+  const cv::Vec3f& carpet() const { return c_; }
+  const cv::Vec3f& mix() const { return w_; }  // paint - carpet
 
  private:
   cv::Vec3f c_, w_;
@@ -27,6 +30,6 @@ class PaintFit {
 
 // Share of the cell's pixels (every `step`-th in x and y) whose residual
 // exceeds `cut`.
-double paint_outliers(const cv::Mat& cell, const PaintFit& fit, float cut, int step = 2);
+double paint_outliers(const cv::Mat& cell, const PaintFit& fit, float cut, int step = 3);
 
 }  // namespace percept::freespace

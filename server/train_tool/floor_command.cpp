@@ -84,6 +84,7 @@ int floor_main(int argc, const char* const* argv) {
       freespace::CaptureInput in;
       in.tilt_deg = static_cast<double>(tenths) / 10;
       in.polynomial_degree = static_cast<int>(config.polynomial_degree);
+      in.row_step = static_cast<int>(config.row_step);
       for (const auto& p : paths) in.images.push_back(cv::imread(p.string(), cv::IMREAD_COLOR));
       const cv::Size size = in.images.front().size();
       if (size.empty()) throw std::runtime_error("cannot read " + paths.front().string());

@@ -14,6 +14,7 @@
 #include "support/random_frame.hpp"
 #include "support/small_models.hpp"
 #include "calibration/model.hpp"
+#include "freespace/floor_model.hpp"
 #include "vision/haar/cascade_xml.hpp"
 
 namespace fs = std::filesystem;
@@ -77,6 +78,29 @@ void fusion_seeds(const fs::path& dir) {
   put(dir, 2, bytes({2, 42, 31, 14, 70, 20, 9}, 3));
 }
 
+// floor_templates_fuzz's seeds: small floor models, with and without lines.
+static void floor_seeds(const fs::path& dir) {
+  using namespace percept::freespace;
+  for (int k = 0; k < 3; ++k) {
+    FloorModel m;
+    m.rows = 2 + k;
+    m.cols = 3;
+    m.image = {12 * (k + 1), 8 * (k + 1)};
+    FloorBank b;
+    b.tilt_deg = 20 + 10 * k;
+    b.spread = 0.2f;
+    if (k > 0) b.paint = {2.5f, 1.4f, 2.3f};
+    b.paint_cut = 30;
+    const cv::Size cell(m.image.width / m.cols, m.image.height / m.rows);
+    for (int r = 0; r < m.rows; ++r) b.templates.push_back(r == 0 ? cv::Mat() : cv::Mat(cell, CV_8UC3, cv::Scalar(50, 130, 55)));
+    b.expected_sad = cv::Mat(m.rows, m.cols, CV_32F, cv::Scalar(100));
+    b.colour = cv::Mat(m.rows, m.cols, CV_32FC3, cv::Scalar(50, 130, 55));
+    b.cut = cv::Mat(m.rows, m.cols, CV_32F, cv::Scalar(20));
+    m.banks.push_back(b);
+    put(dir, k, write_floor_model(m));
+  }
+}
+
 int main(int argc, char** argv) {
   if (argc != 2) {
     std::cerr << "usage: fuzz_seed_corpus DIR   (writes DIR/sexp, DIR/frame_text, DIR/delimited, DIR/link,\n"
@@ -84,11 +108,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path root = argv[1];
-  for (const char* sub : {"sexp", "frame_text", "delimited", "link", "settings", "model_files", "commands", "calibration", "fusion"}) {
+  for (const char* sub : {"sexp", "frame_text", "delimited", "link", "settings", "model_files", "commands", "calibration", "fusion", "floor"}) {
     fs::create_directories(root / sub);
   }
   model_seeds(root / "model_files");
   calibration_seeds(root / "calibration");
+  floor_seeds(root / "floor");
   using percept::frame_text::Dialect;
   for (int i = 0; i < 12; ++i) {
     percept::testing::RandomFrameOptions opt;

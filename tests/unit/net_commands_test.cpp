@@ -58,6 +58,13 @@ TEST(NetCommands, TheOtherCommandsRead) {
   EXPECT_TRUE(s.view.paper_keys_only);
   EXPECT_FALSE(s.udp);
   EXPECT_EQ(command_name(Command{s}), "subscribe");
+  const auto f = std::get<CaptureFloorCommand>(text("(capture_floor \"secret\")"));
+  EXPECT_EQ(f.token, "secret");
+  EXPECT_EQ(command_name(Command{f}), "capture_floor");
+  EXPECT_EQ(std::get<CaptureFloorCommand>(text("(capture_floor)")).token, "");
+  v1::ClientCommand c;
+  c.mutable_capture_floor()->set_token("t");
+  EXPECT_EQ(std::get<CaptureFloorCommand>(from_proto(c).value()).token, "t");
 }
 
 TEST(NetCommands, BadCommandsGetTheirCodes) {
@@ -72,6 +79,7 @@ TEST(NetCommands, BadCommandsGetTheirCodes) {
   EXPECT_EQ(text_error("(subscribe (format proto))"), kErrBadArgument);  // proto on the text port needs udp
   EXPECT_EQ(text_error("(subscribe (colour red))"), kErrBadArgument);
   EXPECT_EQ(text_error("(unsubscribe now)"), kErrBadArgument);
+  EXPECT_EQ(text_error("(capture_floor 3)"), kErrBadArgument);
   EXPECT_EQ(text_error("(ping 1"), "unterminated_list");
   EXPECT_EQ(text_error(std::string(20, '(') + std::string(20, ')')), "too_deep");
   v1::ClientCommand empty;
