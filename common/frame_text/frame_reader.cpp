@@ -233,6 +233,10 @@ void frame_field(Field& f, v1::Frame& frame, std::optional<ParseError>& error) {
     }
   } else if (key == "free_space") {
     free_space_field(f, *frame.mutable_free_space());
+  } else if (key == "interest") {
+    auto* p = frame.mutable_free_space()->mutable_interest();
+    p->set_cell(f.u32(0));
+    p->set_response(f.real32(1));
   } else if (key == "motion") {
     frame.mutable_suggested_motion()->set_speed_cm_s(f.real32(0));
     frame.mutable_suggested_motion()->set_heading_deg(f.real32(1));

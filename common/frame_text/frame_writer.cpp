@@ -159,6 +159,11 @@ void frame_extras(Writer& w, const v1::Frame& f) {
     w.close();
   }
   if (f.has_free_space()) free_space(w, f.free_space());
+  if (f.has_free_space() && f.free_space().has_interest()) {
+    w.open("interest").unsigned_integer(f.free_space().interest().cell());
+    real(w, f.free_space().interest().response(), kLengthDecimals);
+    w.close();
+  }
   if (f.has_suggested_motion()) {
     w.open("motion");
     real(w, f.suggested_motion().speed_cm_s(), kLengthDecimals);

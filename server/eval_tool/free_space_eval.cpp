@@ -1,8 +1,10 @@
 #include "eval_tool/free_space_eval.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <cmath>
 
 #include <opencv2/imgcodecs.hpp>
@@ -10,6 +12,8 @@
 
 #include "freespace/floor_capture.hpp"
 #include "freespace/free_space_stage.hpp"
+#include "freespace/sad.hpp"
+#include "freespace/screen_to_floor.hpp"
 #include "render/floor_truth.hpp"
 #include "render/renderer.hpp"
 #include "world/world_generator.hpp"
@@ -49,6 +53,41 @@ FloorModel capture_model(const FreeSpaceEvalOptions& o, bool uneven, const Progr
     if (progress) progress("capture", static_cast<std::uint32_t>(model.banks.size()), static_cast<std::uint32_t>(o.capture_tilts.size()));
   }
   return model;
+}
+
+// Where the interest operator's peak fell: on the ball, a goal, a robot or obstacle, or nothing.
+void score_interest(const v1::Frame& out, const sim::RenderedFrame& f, const grid::CellGrid& grid, CellCounts& c) {
+  const auto& g = out.free_space();
+  const auto in_grid = [&](const cv::Rect& box) {
+    for (int i = 0; i < grid.count(); ++i) {
+      if (static_cast<unsigned char>(g.cells()[static_cast<std::size_t>(i)]) != 2 &&
+          (grid.cell(i / grid.cols(), i % grid.cols()) & box).area() > 0) return true;
+    }
+    return false;
+  };
+  bool ball = false, goal = false;
+  for (const auto& o : f.objects) {
+    ball = ball || (o.kind == sim::Kind::kBall && o.visible_fraction >= 0.5 && in_grid(o.box));
+    goal = goal || (o.kind == sim::Kind::kGoal && o.visible_fraction >= 0.5 && in_grid(o.box));
+  }
+  c.ball_frames += ball;
+  c.goal_frames += goal;
+  if (!g.has_interest()) return;
+  ++c.peaks;
+  const cv::Rect cell = grid.cell(static_cast<int>(g.interest().cell()) / grid.cols(), static_cast<int>(g.interest().cell()) % grid.cols());
+  bool on_ball = false, on_goal = false, on_other = false;
+  for (const auto& o : f.objects) {
+    if ((o.box & cell).area() == 0) continue;
+    on_ball = on_ball || o.kind == sim::Kind::kBall;
+    on_goal = on_goal || o.kind == sim::Kind::kGoal;
+    on_other = on_other || (o.kind != sim::Kind::kBall && o.kind != sim::Kind::kGoal);
+  }
+  c.ball_found += ball && on_ball;
+  c.goal_found += goal && on_goal;
+  c.peaks_on_ball += on_ball;
+  c.peaks_on_goal += on_goal && !on_ball;
+  c.peaks_on_robot += on_other && !on_ball && !on_goal;
+  c.peaks_on_nothing += !on_ball && !on_goal && !on_other;
 }
 
 void score(const v1::Frame& out, const sim::FloorCellTruth& t, double min_clear, CellCounts& c) {
@@ -104,52 +143,71 @@ ConditionResult run_condition(const FreeSpaceEvalOptions& o, const FloorModel& m
     stage.process(ctx);
     r.counts.stage_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     score(ctx.out, truth, o.min_clear, r.counts);
-    if (std::getenv("FS_CELLS")) {
-      const auto& m = stage.last_match();
-      const std::string& cells = ctx.out.free_space().cells();
-      for (std::size_t k = 0; k < cells.size(); ++k) {
-        std::fprintf(stderr, "CELL %d %zu %d %.3f %d %.3f %.4f %.1f %.4f\n", i, k, cells[k], truth.clear[k], truth.footprint[k],
-                     m.normalised[k], m.outliers[k], f.tilt_deg, m.carpet_outliers[k]);
-      }
-    }
+    score_interest(ctx.out, f, grid, r.counts);
   }
   return r;
 }
 
-// Fig. 3b-c: how much the cells' values vary over clear floor, before and after E.
+float median_of(std::vector<float> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](float x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return std::numeric_limits<float>::quiet_NaN();
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+// Robust spread of values as a share of their middle: 1.4826 MAD / median.
+double robust_cv(const std::vector<float>& v) {
+  const float m = median_of(v);
+  if (!(m > 0)) return 0;
+  std::vector<float> dev;
+  for (float x : v) dev.push_back(std::fabs(x - m));
+  return 1.4826 * median_of(dev) / m;
+}
+
+// Fig. 3b-c: the pattern clear floor makes over the cells (each cell's
+// median over 12 views), before normalisation (the paper's D against
+// the row's template as captured) and after (D/E), at four tilts.
 void normalisation(const FreeSpaceEvalOptions& o, const FloorModel& model, FreeSpaceEvalResult& r) {
   const sim::Renderer renderer = make_renderer(o);
+  const grid::CellGrid grid = make_grid(o);
   freespace::FreeSpaceStage stage(o.config, model, o.intrinsics, o.head, "");
+  const std::vector<double> tilts{32, 40, 48, 56};  // views whose every row is floor
   double before = 0, after = 0;
-  int n = 0;
-  for (std::uint32_t i = 0; i < 24; ++i) {
-    const std::uint64_t s = sim::dataset_image_seed(o.seed + 7777, i);
-    const double tilt = o.capture_tilts[i % o.capture_tilts.size()];
-    sim::RenderOptions ro;
-    ro.lux = o.capture_lux;
-    const sim::RenderedFrame f = renderer.render(sim::clear_floor_world(s, tilt), ro, s);
-    pipeline::FrameContext ctx = context_of(f, i);
-    stage.reset();
-    stage.process(ctx);
-    const auto cv_of = [](const std::vector<float>& v) {
-      double sum = 0, sum2 = 0;
-      int k = 0;
-      for (float x : v) {
-        if (!std::isfinite(x)) continue;
-        sum += x;
-        sum2 += static_cast<double>(x) * x;
-        ++k;
+  for (std::size_t t = 0; t < tilts.size(); ++t) {
+    const freespace::FloorBank* bank = model.bank_for(tilts[t], o.config.tilt_tolerance_deg);
+    if (!bank) continue;
+    std::vector<std::vector<float>> raw(static_cast<std::size_t>(grid.count())), lit(raw.size()), norm(raw.size());
+    for (std::uint32_t i = 0; i < 12; ++i) {
+      const std::uint64_t s = sim::dataset_image_seed(o.seed + 7777 + t, i);
+      sim::RenderOptions ro;
+      ro.lux = o.capture_lux;
+      const sim::RenderedFrame f = renderer.render(sim::clear_floor_world(s, tilts[t]), ro, s);
+      pipeline::FrameContext ctx = context_of(f, i);
+      stage.reset();
+      stage.process(ctx);
+      for (int k = 0; k < grid.count(); ++k) {
+        const int row = k / grid.cols();
+        if (!bank->row_has_floor(row)) continue;
+        const auto& templ = bank->templates[static_cast<std::size_t>(row)];
+        raw[static_cast<std::size_t>(k)].push_back(static_cast<float>(
+            freespace::cell_sums(f.image(grid.cell(row, k % grid.cols())), templ, std::nullopt, 255).sad));
+        lit[static_cast<std::size_t>(k)].push_back(stage.last_match().sad[static_cast<std::size_t>(k)]);
+        norm[static_cast<std::size_t>(k)].push_back(stage.last_match().normalised[static_cast<std::size_t>(k)]);
       }
-      if (k < 2 || sum <= 0) return 0.0;
-      const double mean = sum / k;
-      return std::sqrt(std::max(0.0, sum2 / k - mean * mean)) / mean;
-    };
-    before += cv_of(stage.last_match().sad);
-    after += cv_of(stage.last_match().normalised);
-    ++n;
+    }
+    std::vector<float> raw_pattern, lit_pattern, norm_pattern;
+    for (std::size_t k = 0; k < raw.size(); ++k) {
+      if (raw[k].empty()) continue;
+      raw_pattern.push_back(median_of(raw[k]));
+      lit_pattern.push_back(median_of(lit[k]));
+      norm_pattern.push_back(median_of(norm[k]));
+    }
+    before += robust_cv(raw_pattern) / static_cast<double>(tilts.size());
+    r.cell_template_cv += robust_cv(lit_pattern) / static_cast<double>(tilts.size());
+    after += robust_cv(norm_pattern) / static_cast<double>(tilts.size());
   }
-  r.before_cv = before / n;
-  r.after_cv = after / n;
+  r.before_cv = before;
+  r.after_cv = after;
 }
 
 LightingResult lighting_run(const FreeSpaceEvalOptions& o, const FloorModel& model, bool step, bool adapt) {
@@ -167,13 +225,6 @@ LightingResult lighting_run(const FreeSpaceEvalOptions& o, const FloorModel& mod
     const sim::RenderedFrame f = renderer.render(w, ro, static_cast<std::uint64_t>(i) + 1);
     pipeline::FrameContext ctx = context_of(f, static_cast<std::uint64_t>(i));
     stage.process(ctx);
-    if (i == 0 && std::getenv("FS_DEBUG")) {
-      const auto& m = stage.last_match();
-      const freespace::FloorBank* b = model.bank_for(36, 3);
-      for (int k = 0; k < 56; ++k) std::fprintf(stderr, "%s%7.0f/%7.0f", k % 8 ? " " : "\n", m.sad[k], b->expected_sad.at<float>(k / 8, k % 8));
-      std::fprintf(stderr, "\ngain %f spread %f paint %f %f %f\n", m.gain, b->spread, b->paint[0], b->paint[1], b->paint[2]);
-      for (int k = 0; k < 56; ++k) std::fprintf(stderr, "%s%5.3f/%3.0f", k % 8 ? " " : "\n", m.outliers[k], b->cut.at<float>(k / 8, k % 8));
-    }
     const std::string& cells = ctx.out.free_space().cells();
     double free = 0, nsum = 0;
     int nk = 0;
@@ -189,6 +240,46 @@ LightingResult lighting_run(const FreeSpaceEvalOptions& o, const FloorModel& mod
   return r;
 }
 
+// The floor under a pixel, x left and y ahead of the camera's foot, by a camera model.
+std::optional<cv::Point2d> floor_from_foot(const camera::CameraModel& cam, const camera::HeadGeometry& head, double tilt,
+                                           cv::Point2d px) {
+  const Eigen::Isometry3d r_T_c = head.camera_in_robot(0, tilt);
+  const auto q = camera::pixel_to_plane(cam, r_T_c, {px.x, px.y});
+  if (!q) return std::nullopt;
+  return cv::Point2d(q->y() - r_T_c.translation().y(), q->x() - r_T_c.translation().x());
+}
+
+std::vector<ScreenToFloorRow> screen_to_floor_rows(const FreeSpaceEvalOptions& o) {
+  const camera::CameraModel truth(o.intrinsics);
+  camera::Intrinsics flat = o.intrinsics;
+  flat.k1 = flat.k2 = 0;
+  const camera::CameraModel undistorted(flat);
+  const grid::CellGrid grid = make_grid(o);
+  const double w = o.intrinsics.width_px, h = o.intrinsics.height_px;
+  std::vector<ScreenToFloorRow> out;
+  for (double tilt : {30.0, 40.0, 50.0}) {
+    const auto bottom = floor_from_foot(truth, o.head, tilt, {w / 2, h}), top = floor_from_foot(truth, o.head, tilt, {w / 2, 0}),
+               corner = floor_from_foot(truth, o.head, tilt, {0, 0});
+    if (!bottom || !top || !corner) continue;
+    const double height = o.head.camera_in_robot(0, tilt).translation().z();
+    const freespace::ScreenToFloor paper(freespace::measured_distances(height, *bottom, *top, *corner), {static_cast<int>(w), static_cast<int>(h)});
+    for (int r = 0; r < grid.rows(); ++r) {
+      const double y = grid.cell(r, 0).y + grid.cell_size().height / 2.0;
+      const cv::Point2d centre(w / 2, y), edge(grid.cell(r, 0).x + grid.cell_size().width / 2.0, y);
+      const auto tc = floor_from_foot(truth, o.head, tilt, centre), te = floor_from_foot(truth, o.head, tilt, edge);
+      const auto ue = floor_from_foot(undistorted, o.head, tilt, edge);
+      if (!tc || !te || !ue) continue;
+      ScreenToFloorRow row{tilt, r, tc->y};
+      row.paper_centre_cm = cv::norm(*paper.floor_of(centre) - *tc);
+      row.paper_edge_cm = cv::norm(*paper.floor_of(edge) - *te);
+      row.pinhole_edge_cm = 0;  // the renderer's own model: the same numbers
+      row.undistorted_edge_cm = cv::norm(*ue - *te);
+      out.push_back(row);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 void CellCounts::add(const CellCounts& o) {
@@ -196,6 +287,9 @@ void CellCounts::add(const CellCounts& o) {
   frames += o.frames, footprint_frames += o.footprint_frames, footprint_free_frames += o.footprint_free_frames;
   footprint_cells += o.footprint_cells, footprint_cells_free += o.footprint_cells_free;
   stage_ms += o.stage_ms;
+  ball_frames += o.ball_frames, ball_found += o.ball_found, goal_frames += o.goal_frames, goal_found += o.goal_found;
+  peaks += o.peaks, peaks_on_ball += o.peaks_on_ball, peaks_on_goal += o.peaks_on_goal;
+  peaks_on_robot += o.peaks_on_robot, peaks_on_nothing += o.peaks_on_nothing;
 }
 
 FloorModel capture_sim_floor_model(const FreeSpaceEvalOptions& o, const Progress& progress) {
@@ -204,6 +298,7 @@ FloorModel capture_sim_floor_model(const FreeSpaceEvalOptions& o, const Progress
 
 FreeSpaceEvalResult run_free_space_eval(const FreeSpaceEvalOptions& o, const Progress& progress) {
   FreeSpaceEvalResult r;
+  r.screen_to_floor = screen_to_floor_rows(o);
   std::vector<bool> light_kinds{false};
   if (o.uneven) light_kinds.push_back(true);
   std::uint64_t condition = 0;

@@ -39,8 +39,23 @@ struct CellCounts {
   std::uint64_t frames = 0, footprint_frames = 0, footprint_free_frames = 0;  // frames with a footprint cell; ... called free
   std::uint64_t footprint_cells = 0, footprint_cells_free = 0;
   double stage_ms = 0;  // summed
+  // The interest operator's peak (eq. 6): frames with a ball / goal in the
+  // evaluated grid, peaks on it, and peaks on each kind of thing.
+  std::uint64_t ball_frames = 0, ball_found = 0, goal_frames = 0, goal_found = 0;
+  std::uint64_t peaks = 0, peaks_on_ball = 0, peaks_on_goal = 0, peaks_on_robot = 0, peaks_on_nothing = 0;
 
   void add(const CellCounts& o);
+};
+
+// Eq. 7-11 against the simulator's floor, per grid row (at the centre
+// column and at the left edge), beside the pinhole head model with and
+// without its lens distortion.
+struct ScreenToFloorRow {
+  double tilt_deg = 0;
+  int row = 0;
+  double true_ahead_cm = 0;
+  double paper_centre_cm = 0, paper_edge_cm = 0;      // floor position error of eq. 10-11
+  double pinhole_edge_cm = 0, undistorted_edge_cm = 0;  // the head model's, and without k1, k2
 };
 
 struct ConditionResult {
@@ -58,8 +73,12 @@ struct LightingResult {
 struct FreeSpaceEvalResult {
   std::vector<ConditionResult> conditions;
   CellCounts all;
-  double before_cv = 0, after_cv = 0;  // clear floor: spread of D over its mean, of D/E
+  // Clear floor, the pattern over the cells (robust spread over the median):
+  // the paper's D against the row's template; D against the template brought
+  // to each cell's clear-floor colour; the floor D over E.
+  double before_cv = 0, cell_template_cv = 0, after_cv = 0;
   std::vector<LightingResult> lighting;
+  std::vector<ScreenToFloorRow> screen_to_floor;
   std::size_t banks = 0;
 };
 

@@ -35,9 +35,11 @@ std::string json_counts(const CellCounts& c) {
   return fmt::format(
       "{{\"frames\": {}, \"cells_right_pct\": {:.3f}, \"coverage_pct\": {:.3f}, \"free_precision_pct\": {:.3f}, "
       "\"free_recall_pct\": {:.3f}, \"occupied_precision_pct\": {:.3f}, \"occupied_recall_pct\": {:.3f}, "
-      "\"footprint_called_free_frames_pct\": {:.3f}, \"footprint_cells_called_free_pct\": {:.3f}, \"stage_ms\": {:.4f}}}",
+      "\"footprint_called_free_frames_pct\": {:.3f}, \"footprint_cells_called_free_pct\": {:.3f}, \"stage_ms\": {:.4f}, "
+      "\"interest_ball_found_pct\": {:.3f}, \"interest_goal_found_pct\": {:.3f}, \"interest_false_per_frame\": {:.4f}}}",
       c.frames, f.right, f.coverage, f.free_precision, f.free_recall, f.occ_precision, f.occ_recall, f.footprint_frames,
-      f.footprint_cells, f.ms);
+      f.footprint_cells, f.ms, pct(c.ball_found, c.ball_frames), pct(c.goal_found, c.goal_frames),
+      c.frames ? static_cast<double>(c.peaks_on_nothing) / static_cast<double>(c.frames) : 0.0);
 }
 
 }  // namespace
@@ -52,12 +54,28 @@ std::string free_space_table(const FreeSpaceEvalResult& r, const FreeSpaceEvalOp
        "|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : r.conditions) s << row(c.name, c.counts);
   s << row("all", r.all);
-  s << fmt::format("\nclear floor (Fig. 3b-c): spread of D over its mean {:.3f}, of D/E {:.3f}\n\n", r.before_cv, r.after_cv);
+  const CellCounts& a = r.all;
+  s << fmt::format("\ninterest operator (eq. 6): peak on the ball in {:.1f} % of {} frames with a ball in the grid, on a goal in "
+                   "{:.1f} % of {} with a goal; of {} peaks, {:.1f} % on the ball, {:.1f} % on a goal, {:.1f} % on a robot "
+                   "or obstacle, {:.1f} % on nothing ({:.3f} false finds a frame)\n",
+                   pct(a.ball_found, a.ball_frames), a.ball_frames, pct(a.goal_found, a.goal_frames), a.goal_frames, a.peaks,
+                   pct(a.peaks_on_ball, a.peaks), pct(a.peaks_on_goal, a.peaks), pct(a.peaks_on_robot, a.peaks),
+                   pct(a.peaks_on_nothing, a.peaks), a.frames ? static_cast<double>(a.peaks_on_nothing) / static_cast<double>(a.frames) : 0.0);
+  s << fmt::format("\nclear floor (Fig. 3b-c): the pattern over the cells (each cell's median over 12 views), its robust "
+                   "spread (1.4826 MAD over the median): the paper's D against the row's template {:.3f}; D against the "
+                   "template brought to each cell's colour {:.3f}; the floor D over E {:.3f}\n\n",
+                   r.before_cv, r.cell_template_cv, r.after_cv);
   s << "| lighting (Fig. 6) | cells free, first tenth | last tenth | mean D/E, first | last | frames not followed |\n"
        "|---|---|---|---|---|---|\n";
   for (const auto& l : r.lighting) {
     s << fmt::format("| {} | {:.1f} % | {:.1f} % | {:.3f} | {:.3f} | {} |\n", l.name, 100 * l.start_free, 100 * l.end_free,
                      l.start_n, l.end_n, l.held);
+  }
+  s << "\n| screen to floor: tilt | grid row | floor ahead (cm) | eq. 10-11 error, centre (cm) | eq. 10-11, edge | "
+       "pinhole model, edge | pinhole without k1, k2, edge |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& p : r.screen_to_floor) {
+    s << fmt::format("| {:.0f} | {} | {:.1f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", p.tilt_deg, p.row, p.true_ahead_cm,
+                     p.paper_centre_cm, p.paper_edge_cm, p.pinhole_edge_cm, p.undistorted_edge_cm);
   }
   return s.str();
 }
@@ -72,7 +90,8 @@ std::string free_space_json(const FreeSpaceEvalResult& r, const FreeSpaceEvalOpt
       << "}";
   }
   s << "], \"all\": " << json_counts(r.all);
-  s << fmt::format(", \"clear_floor_cv_before\": {:.4f}, \"clear_floor_cv_after\": {:.4f}, \"lighting\": [", r.before_cv, r.after_cv);
+  s << fmt::format(", \"clear_floor_cv_before\": {:.4f}, \"clear_floor_cv_cell_templates\": {:.4f}, "
+                   "\"clear_floor_cv_after\": {:.4f}, \"lighting\": [", r.before_cv, r.cell_template_cv, r.after_cv);
   for (std::size_t i = 0; i < r.lighting.size(); ++i) {
     const auto& l = r.lighting[i];
     s << (i ? ", " : "")

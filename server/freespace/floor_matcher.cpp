@@ -48,7 +48,8 @@ void FloorMatcher::build_templates(const FloorBank& bank, const grid::CellGrid& 
 }
 
 void FloorMatcher::sums(const cv::Mat& image, const FloorBank& bank, const grid::CellGrid& grid, MatchResult& m,
-                        std::vector<float>& floor_sad, std::vector<float>& level) const {
+                        std::vector<float>& level) const {
+  std::vector<float>& floor_sad = m.floor_sad;
   const auto n = static_cast<std::size_t>(grid.count());
   m.sad.assign(n, kNaN);
   m.outliers.assign(n, kNaN);
@@ -125,8 +126,8 @@ MatchResult FloorMatcher::match(const cv::Mat& image, const FloorBank& bank, con
   if (fresh) bank_ = nullptr;
   build_templates(bank, grid);
   MatchResult m;
-  std::vector<float> level, floor_sad;
-  sums(image, bank, grid, m, floor_sad, level);
+  std::vector<float> level;
+  sums(image, bank, grid, m, level);
   const bool none_free = !last.empty() && std::none_of(last.begin(), last.end(), [](Cell c) { return c == Cell::kFree; });
   if (fresh) stuck_ = 0;
   m.relocked = stuck_ >= std::max<std::uint32_t>(1, settings_.relock_frames);
@@ -134,7 +135,7 @@ MatchResult FloorMatcher::match(const cv::Mat& image, const FloorBank& bank, con
     stuck_ = 0;
     gain_ = first_gain(image, bank, grid);
     build_templates(bank, grid);
-    sums(image, bank, grid, m, floor_sad, level);
+    sums(image, bank, grid, m, level);
   } else if (settings_.enabled) {
     follow_light(level, bank, grid, last, m);
     stuck_ = m.held || none_free ? stuck_ + 1 : 0;
@@ -144,7 +145,7 @@ MatchResult FloorMatcher::match(const cv::Mat& image, const FloorBank& bank, con
   m.normalised.assign(m.sad.size(), kNaN);
   for (std::size_t i = 0; i < m.sad.size(); ++i) {
     const float e = bank.expected_sad.at<float>(static_cast<int>(i) / grid.cols(), static_cast<int>(i) % grid.cols());
-    if (std::isfinite(floor_sad[i]) && e > 0) m.normalised[i] = static_cast<float>(floor_sad[i] / (e * applied_));
+    if (std::isfinite(m.floor_sad[i]) && e > 0) m.normalised[i] = static_cast<float>(m.floor_sad[i] / (e * applied_));
   }
   return m;
 }

@@ -35,7 +35,8 @@ struct LightingSettings {
 };
 
 struct MatchResult {
-  std::vector<float> sad;         // D per cell; NaN where the row has no template
+  std::vector<float> sad;         // the paper's D per cell; NaN where the row has no template
+  std::vector<float> floor_sad;   // D against the floor's box (carpet to paint), which n normalises
   std::vector<float> normalised;  // n = floor SAD / (E * gain); NaN where not evaluated
   std::vector<float> outliers;    // share of the cell's bytes beyond the clear-floor cut; NaN where not evaluated
   std::vector<float> carpet_outliers;  // the same against the carpet alone
@@ -63,7 +64,7 @@ class FloorMatcher {
   void build_templates(const FloorBank& bank, const grid::CellGrid& grid);
   double first_gain(const cv::Mat& image, const FloorBank& bank, const grid::CellGrid& grid) const;
   void sums(const cv::Mat& image, const FloorBank& bank, const grid::CellGrid& grid, MatchResult& m,
-            std::vector<float>& floor_sad, std::vector<float>& level) const;
+            std::vector<float>& level) const;
   void follow_light(const std::vector<float>& level, const FloorBank& bank, const grid::CellGrid& grid,
                     const std::vector<Cell>& last, MatchResult& m);
 

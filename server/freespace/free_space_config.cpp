@@ -35,6 +35,8 @@ void FreeSpaceConfig::register_all(settings::Registry& r) {
         "after this many frames in a row whose light was not followed or that had no free cell, the templates' "
         "brightness is taken afresh from the cells of carpet colour (a change that lasts)");
   r.add("free_space.max_speed_cm_s", &max_speed_cm_s, "suggested speed with the whole centre column free (eq. 4)");
+  r.add("free_space.interest_min", &interest_min,
+        "the interest operator's response (eq. 6 over D/E; a cell of 1.5 among clear floor gives 4) a peak needs");
   r.add("free_space.voting.frames", &voting.frames, "frames the suggested motion is voted over (1: no filter)");
   r.add("free_space.voting.sector_deg", &voting.sector_deg, "headings within one sector of this width vote alike");
 }

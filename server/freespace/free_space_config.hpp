@@ -25,6 +25,7 @@ struct FreeSpaceConfig {
   ThresholdSettings threshold;
   LightingSettings lighting;
   double max_speed_cm_s = 50;           // eq. 4's max_speed
+  double interest_min = 4;              // eq. 6's response a peak needs
   VotingSettings voting;
 
   void register_all(settings::Registry& registry);

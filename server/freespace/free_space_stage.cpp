@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "freespace/floor_capture.hpp"
+#include "freespace/interest.hpp"
 
 namespace percept::freespace {
 
@@ -92,6 +93,7 @@ void FreeSpaceStage::evaluate(pipeline::FrameContext& ctx, const FloorBank& bank
     }
   }
   ++evaluated_;
+  interest_ = interest_peak(last_match_.normalised, grid_.rows(), grid_.cols(), config_.interest_min);
   const Motion m = voting_.push(motion_from_cells(cells_, grid_.rows(), grid_.cols(), config_.max_speed_cm_s,
                                                   [&](int col) { return column_heading(col, ctx); }));
   auto* sm = ctx.out.mutable_suggested_motion();
@@ -108,11 +110,16 @@ void FreeSpaceStage::write_grid(v1::Frame& out) const {
   std::string bytes(cells_.size(), '\0');
   for (std::size_t i = 0; i < cells_.size(); ++i) bytes[i] = static_cast<char>(cells_[i]);
   g->set_cells(bytes);
+  if (interest_) {
+    g->mutable_interest()->set_cell(static_cast<std::uint32_t>(interest_->cell));
+    g->mutable_interest()->set_response(static_cast<float>(interest_->response));
+  }
 }
 
 void FreeSpaceStage::process(pipeline::FrameContext& ctx) {
   ++frames_;
   const std::vector<Cell> last = std::move(cells_);
+  interest_.reset();
   cells_.assign(static_cast<std::size_t>(grid_.count()), Cell::kUnknown);
   const cv::Mat& image = ctx.camera.image;
   if (image.type() != CV_8UC3 || image.size() != grid_.image()) {

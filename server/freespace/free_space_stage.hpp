@@ -1,8 +1,9 @@
 #pragma once
 // FreeSpaceStage: the pipeline's "free_space" stage (docs/free-space.md).
 // Each image's grid cells are matched against the floor model's bank for the
-// head's tilt, normalised, lit and thresholded into Frame.free_space, and the
-// voted motion of eq. 4-5 goes into Frame.suggested_motion. On request it
+// head's tilt, normalised, lit and thresholded into Frame.free_space with
+// the interest operator's peak (eq. 6), and the voted motion of eq. 4-5 goes
+// into Frame.suggested_motion. On request it
 // captures a bank from the next images instead (the floor must be clear),
 // adds it to the model and saves the model file.
 
@@ -18,6 +19,7 @@
 #include "cell_grid/cell_grid.hpp"
 #include "freespace/floor_matcher.hpp"
 #include "freespace/floor_model.hpp"
+#include "freespace/interest.hpp"
 #include "freespace/free_space_config.hpp"
 #include "pipeline/stage.hpp"
 
@@ -69,6 +71,7 @@ class FreeSpaceStage final : public pipeline::Stage {
   VotingFilter voting_;
   std::vector<Cell> cells_;
   MatchResult last_match_;
+  std::optional<InterestPeak> interest_;
   std::atomic<bool> capture_requested_{false};
   std::vector<cv::Mat> capture_images_;
   double capture_tilt_ = 0;

@@ -230,6 +230,52 @@ vision:
   prior_tolerance: 0
   # report only detections at least this sure (0..1; the SVM stage's own threshold is 0.5, so up to 0.5 nothing changes): fewer false alarms, fewer objects found (percept-eval --confidences shows both) [number, default 0]
   min_confidence: 0
+free_space:
+  # find free floor by template matching (seed 001); needs a floor model, see --capture-floor [boolean, default false]
+  enabled: false
+  # floor template file; a relative path is in the models folder [string, default floor.percept]
+  model: floor.percept
+  # capture the floor model from the first images (the floor in view must be clear) and save it to free_space.model; also perceptd --capture-floor or the (capture_floor) command [boolean, default false]
+  capture_at_start: false
+  # grid rows (the paper: 7) [non-negative integer, default 7]
+  rows: 7
+  # grid columns (the paper: 8) [non-negative integer, default 8]
+  cols: 8
+  # use the floor bank captured nearest the head's tilt if within this many degrees; else every cell is unknown [number, default 3]
+  tilt_tolerance_deg: 3
+  # a grid row whose floor lies farther than this gets no template [number, default 250]
+  max_range_cm: 250
+  # images of clear floor one capture takes [non-negative integer, default 10]
+  capture_frames: 10
+  # degree of the polynomial fitted to the clear-floor SAD (eq. 2); 0: each cell's own median [non-negative integer, default 2]
+  polynomial_degree: 2
+  # a capture matches every row_step-th row of a cell (2: half the work; the model keeps it) [non-negative integer, default 2]
+  row_step: 2
+  threshold:
+    # the threshold on D/E is at least 1 + floor_k x the clear-floor spread [number, default 3]
+    floor_k: 3
+    # ... and at most 1 + ceiling_k x the clear-floor spread [number, default 6]
+    ceiling_k: 6
+    # a byte is an outlier when it differs from the floor by more than this times the clear-floor cut (the difference clear floor exceeds 1 time in 1000) [number, default 1.5]
+    cut_margin: 1.5
+    # a cell with a larger share of outlier bytes is occupied (0.005: a ball of 2 cm radius at 2.5 m) [number, default 0.005]
+    max_outlier_share: 0.005
+  lighting:
+    # follow slow changes of light (eq. 12-14) [boolean, default true]
+    enabled: true
+    # largest difference of the free floor's intensity from what the templates expect that is followed, as a share (eq. 13): slow changes stay within it, a sudden step does not [number, default 0.06]
+    sensitivity: 0.06
+    # after this many frames in a row whose light was not followed or that had no free cell, the templates' brightness is taken afresh from the cells of carpet colour (a change that lasts) [non-negative integer, default 30]
+    relock_frames: 30
+  # suggested speed with the whole centre column free (eq. 4) [number, default 50]
+  max_speed_cm_s: 50
+  # the interest operator's response (eq. 6 over D/E; a cell of 1.5 among clear floor gives 4) a peak needs [number, default 4]
+  interest_min: 4
+  voting:
+    # frames the suggested motion is voted over (1: no filter) [non-negative integer, default 5]
+    frames: 5
+    # headings within one sector of this width vote alike [number, default 15]
+    sector_deg: 15
 calibration:
   # turn each seen object's pixels into bearing and range (the calibrate stage) [boolean, default true]
   enabled: true
