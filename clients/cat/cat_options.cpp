@@ -35,7 +35,7 @@ struct Raw {
 void add_options(po::options_description& desc, Raw& raw, CatOptions& o) {
   desc.add_options()
       ("host", po::value(&raw.hosts)->value_name("HOST[:PORT]"), "perceptd to read (positional, repeatable)")
-      ("format", po::value(&raw.format)->default_value("text"), "output: text (frame_text), json (a line each), table")
+      ("format", po::value(&raw.format)->default_value("text"), "output: text (frame_text), json (a line each), table, grid (the free-space grid drawn)")
       ("wire", po::value(&raw.wire)->default_value("proto"), "TCP format: proto (port 5510) or text (port 5511)")
       ("count", po::value(&o.count)->default_value(0), "stop after this many frames; 0: no limit")
       ("duration", po::value(&o.duration_s)->default_value(0.0)->value_name("SECONDS"), "stop after this long; 0: no limit")
@@ -52,7 +52,7 @@ void add_options(po::options_description& desc, Raw& raw, CatOptions& o) {
 // Checks and converts what add_options read; an error message or "".
 std::string apply(const Raw& raw, CatOptions& o) {
   const auto format = output_format_from_name(raw.format);
-  if (!format) return "--format must be text, json or table";
+  if (!format) return "--format must be text, json, table or grid";
   o.format = *format;
   const auto wire = client::wire_from_name(raw.wire);
   if (!wire) return "--wire must be proto or text";
@@ -63,7 +63,7 @@ std::string apply(const Raw& raw, CatOptions& o) {
   auto& s = o.source.subscription;
   for (auto k : *kinds) s.add_kinds(k);
   s.set_max_rate_hz(static_cast<float>(raw.rate_hz));
-  s.set_free_space(raw.free_space);
+  s.set_free_space(raw.free_space || o.format == OutputFormat::kGrid);
   s.set_paper_keys_only(raw.paper);
   if (raw.udp_port < -1 || raw.udp_port > 65535) return "--udp: a port is 0..65535";
   if (raw.udp_port >= 0) o.udp_port = static_cast<std::uint16_t>(raw.udp_port);

@@ -13,6 +13,7 @@ std::optional<OutputFormat> output_format_from_name(std::string_view name) {
   if (name == "text") return OutputFormat::kText;
   if (name == "json") return OutputFormat::kJson;
   if (name == "table") return OutputFormat::kTable;
+  if (name == "grid") return OutputFormat::kGrid;
   return std::nullopt;
 }
 
@@ -47,6 +48,31 @@ std::string table_row(const v1::Frame& frame, Micros t_receipt_us) {
   return row;
 }
 
+// The grid as the camera sees it: '.' free, '#' occupied, ' ' unknown, '*' the interest peak.
+std::string grid_picture(const v1::Frame& frame) {
+  char line[96];
+  std::snprintf(line, sizeof line, "frame %llu", static_cast<unsigned long long>(frame.frame_number()));
+  std::string out = line;
+  if (!frame.has_free_space()) return out + ": no free-space grid (subscribe with --free-space)";
+  const auto& g = frame.free_space();
+  if (frame.has_suggested_motion()) {
+    std::snprintf(line, sizeof line, "  motion %.1f cm/s at %.1f deg", static_cast<double>(frame.suggested_motion().speed_cm_s()),
+                  static_cast<double>(frame.suggested_motion().heading_deg()));
+    out += line;
+  }
+  for (std::uint32_t r = 0; r < g.rows(); ++r) {
+    out += "\n|";
+    for (std::uint32_t c = 0; c < g.cols(); ++c) {
+      const std::size_t i = static_cast<std::size_t>(r) * g.cols() + c;
+      const int v = i < g.cells().size() ? static_cast<unsigned char>(g.cells()[i]) : 2;
+      const bool peak = g.has_interest() && g.interest().cell() == i;
+      out += peak ? '*' : v == 1 ? '.' : v == 0 ? '#' : ' ';
+    }
+    out += '|';
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string format_frame(const v1::Frame& frame, OutputFormat format, Micros t_receipt_us) {
@@ -57,6 +83,8 @@ std::string format_frame(const v1::Frame& frame, OutputFormat format, Micros t_r
       return json_line(frame);
     case OutputFormat::kTable:
       return table_row(frame, t_receipt_us);
+    case OutputFormat::kGrid:
+      return grid_picture(frame);
   }
   return "";
 }

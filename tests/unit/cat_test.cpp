@@ -127,5 +127,19 @@ TEST(CatPrinter, TableRow) {
   EXPECT_FALSE(output_format_from_name("xml"));
 }
 
+TEST(CatPrinter, GridDrawsTheFreeSpace) {
+  auto f = numbered(1, 7);
+  EXPECT_EQ(format_frame(f, OutputFormat::kGrid, 0), "frame 7: no free-space grid (subscribe with --free-space)");
+  auto* g = f.mutable_free_space();
+  g->set_rows(2);
+  g->set_cols(3);
+  g->set_cells(std::string("\x00\x01\x02\x01\x01\x00", 6));
+  g->mutable_interest()->set_cell(5);
+  f.mutable_suggested_motion()->set_speed_cm_s(20);
+  f.mutable_suggested_motion()->set_heading_deg(-5);
+  EXPECT_EQ(format_frame(f, OutputFormat::kGrid, 0), "frame 7  motion 20.0 cm/s at -5.0 deg\n|#. |\n|..*|");
+  EXPECT_EQ(output_format_from_name("grid"), OutputFormat::kGrid);
+}
+
 }  // namespace
 }  // namespace percept::cat
