@@ -38,7 +38,7 @@ int one_image(const FreeSpaceEvalOptions& o, const std::string& path, double pan
             << ctx.out.suggested_motion().heading_deg() << " deg\n";
   if (!out.empty()) {
     const grid::CellGrid grid(static_cast<int>(g.rows()), static_cast<int>(g.cols()), ctx.camera.image.size());
-    cv::imwrite(out, draw_free_space(ctx.camera.image, grid, g.cells(), stage.last_match()));
+    cv::imwrite(out, draw_free_space(ctx.camera.image, grid, g, stage.last_match()));
   }
   return 0;
 }

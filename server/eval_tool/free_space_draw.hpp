@@ -9,13 +9,14 @@
 
 #include "cell_grid/cell_grid.hpp"
 #include "freespace/floor_matcher.hpp"
+#include "percept.pb.h"
 
 namespace percept::eval {
 
-// `cells`: Frame.free_space.cells (a byte per cell). `truth_free` (may be
+// `g`: the frame's grid; its interest peak is circled. `truth_free` (may be
 // empty): a byte per cell, 1 where the truth is free; those frames are thin,
 // the others thick.
-cv::Mat draw_free_space(const cv::Mat& image, const grid::CellGrid& grid, const std::string& cells,
+cv::Mat draw_free_space(const cv::Mat& image, const grid::CellGrid& grid, const v1::FreeSpaceGrid& g,
                         const freespace::MatchResult& match, const std::string& truth_free = {});
 
 }  // namespace percept::eval

@@ -68,7 +68,7 @@ Result<FloorBank> take_bank(Reader& in, const FloorModel& m, int index) {
                         b.paint[1] < 1e3 && b.paint[2] < 1e3 && std::isfinite(b.paint_cut) &&
                         b.paint_cut >= 0 && b.paint_cut < 1e4 && b.row_step >= 1 && b.row_step <= 16;
   if (!std::isfinite(tilt) || std::fabs(tilt) > 90 || !std::isfinite(spread) || spread < 0 || !paint_ok) {
-    return bad("bad_value", fmt::format("bank {} has a tilt or spread out of range", index), in.at);
+    return bad("bad_value", fmt::format("bank {} has a tilt, spread, paint or row step out of range", index), in.at);
   }
   b.tilt_deg = tilt;
   b.spread = spread;

@@ -93,6 +93,9 @@ if(TARGET percept-avrsim)
     "$<TARGET_FILE:perceptd>" "$<TARGET_FILE:percept-cat>" "${PROJECT_BINARY_DIR}/clients/python/percept_client.py"
     "${PROJECT_SOURCE_DIR}/models" 25510 "${PERCEPT_PYTHON3}" "${PERCEPT_SANITIZE}")
   set_tests_properties(ClientsAgainstPerceptd PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
+  add_test(NAME PerceptdFreeSpace COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/perceptd_free_space_test.sh"
+    "$<TARGET_FILE:perceptd>" "$<TARGET_FILE:percept-cat>" "${PROJECT_SOURCE_DIR}/models" 25610 "${PERCEPT_SANITIZE}")
+  set_tests_properties(PerceptdFreeSpace PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 endif()
 
 # Two robots on one machine: two perceptd --sim on their own scenarios and

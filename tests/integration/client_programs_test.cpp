@@ -98,7 +98,7 @@ TEST(PerceptCat, HelpSettingsAndBadOptions) {
   EXPECT_TRUE(has_line(*config, "backoff_min_s: 0.1"));
   EXPECT_EQ(config->finish(), 0);
   auto bad = cat("--format xml");
-  EXPECT_TRUE(has_line(*bad, "--format must be text, json or table"));
+  EXPECT_TRUE(has_line(*bad, "--format must be text, json, table or grid"));
   EXPECT_EQ(bad->finish(), 2);
 }
 
