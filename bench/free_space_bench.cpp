@@ -36,6 +36,31 @@ struct Sides {
   double stage = 0, pass = 0, match_template = 0, absdiff_sum = 0;
 };
 
+// A bank captured at kTilt from ten clear-floor views.
+Result<freespace::FloorModel> capture_model(const sim::Renderer& renderer, const grid::CellGrid& grid,
+                                            const freespace::FreeSpaceConfig& config) {
+  freespace::CaptureInput in;
+  in.tilt_deg = kTilt;
+  in.row_has_floor = freespace::rows_with_floor(renderer.camera(), camera::HeadGeometry{}, grid, 0, kTilt, config.max_range_cm);
+  for (std::uint64_t i = 0; i < 10; ++i) in.images.push_back(renderer.render(sim::clear_floor_world(500 + i, kTilt), {}, i).image);
+  auto bank = freespace::capture_bank(in, grid);
+  if (!bank) return bank.error();
+  return freespace::FloorModel{grid.rows(), grid.cols(), grid.image(), {std::move(bank).value()}};
+}
+
+// A video: one random scene, the head panning 0.5 degrees a frame, the world moving at 30 Hz.
+std::vector<cv::Mat> video(const sim::Renderer& renderer, int frames) {
+  std::vector<cv::Mat> images;
+  sim::World w = sim::random_world(900);
+  w.self.tilt_deg = kTilt;
+  for (int i = 0; i < frames; ++i) {
+    w.self.pan_deg = -10 + 0.5 * i;
+    images.push_back(renderer.render(w, {}, static_cast<std::uint64_t>(i)).image);
+    w.step(1.0 / 30);
+  }
+  return images;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -58,26 +83,14 @@ int main(int argc, char** argv) {
   const sim::Renderer renderer(camera::Intrinsics{}, camera::HeadGeometry{}, sim::FieldSpec{});
   const grid::CellGrid grid(7, 8, {640, 480});
   freespace::FreeSpaceConfig config;
-  freespace::CaptureInput in;
-  in.tilt_deg = kTilt;
-  in.row_has_floor = freespace::rows_with_floor(renderer.camera(), camera::HeadGeometry{}, grid, 0, kTilt, config.max_range_cm);
-  for (std::uint64_t i = 0; i < 10; ++i) in.images.push_back(renderer.render(sim::clear_floor_world(500 + i, kTilt), {}, i).image);
-  auto bank = freespace::capture_bank(in, grid);
-  if (!bank) {
-    std::fprintf(stderr, "free_space_bench: %s\n", bank.error().message.c_str());
+  const auto captured = capture_model(renderer, grid, config);
+  if (!captured) {
+    std::fprintf(stderr, "free_space_bench: %s\n", captured.error().message.c_str());
     return 1;
   }
-  freespace::FloorModel model{grid.rows(), grid.cols(), grid.image(), {bank.value()}};
+  const freespace::FloorModel& model = captured.value();
   const freespace::FloorBank& b = model.banks.front();
-  // A video: one random scene, the head panning 0.5 degrees a frame, the world moving at 30 Hz.
-  std::vector<cv::Mat> images;
-  sim::World w = sim::random_world(900);
-  w.self.tilt_deg = kTilt;
-  for (int i = 0; i < frames; ++i) {
-    w.self.pan_deg = -10 + 0.5 * i;
-    images.push_back(renderer.render(w, {}, static_cast<std::uint64_t>(i)).image);
-    w.step(1.0 / 30);
-  }
+  const std::vector<cv::Mat> images = video(renderer, frames);
   std::fprintf(stderr, "free_space_bench: %d frames x %d reps\n", frames, reps);
   freespace::FreeSpaceStage stage(config, model, camera::Intrinsics{}, camera::HeadGeometry{}, "");
   std::vector<cv::Mat> templ(static_cast<std::size_t>(grid.count()));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -178,7 +179,9 @@ float paint_cut(const std::vector<cv::Mat>& images, const grid::CellGrid& grid, 
 
 }  // namespace
 
-Result<FloorBank> capture_bank(const CaptureInput& in, const grid::CellGrid& grid) {
+namespace {
+
+std::optional<ParseError> check_input(const CaptureInput& in, const grid::CellGrid& grid) {
   if (in.images.empty()) return ParseError{"no_images", "floor capture: no image of clear floor", 0};
   for (const auto& im : in.images) {
     if (im.type() != CV_8UC3 || im.size() != grid.image()) {
@@ -190,13 +193,13 @@ Result<FloorBank> capture_bank(const CaptureInput& in, const grid::CellGrid& gri
       std::none_of(in.row_has_floor.begin(), in.row_has_floor.end(), [](bool b) { return b; })) {
     return ParseError{"no_floor", "floor capture: no grid row shows floor within range at this tilt", 0};
   }
-  FloorBank b;
-  b.tilt_deg = in.tilt_deg;
-  b.row_step = std::clamp(in.row_step, 1, 16);
+  return std::nullopt;
+}
+
+// The templates, each cell's colour and the lines' paint.
+void capture_appearance(const CaptureInput& in, const grid::CellGrid& grid, FloorBank& b) {
   b.templates.resize(static_cast<std::size_t>(grid.rows()));
-  cv::Mat raw = cv::Mat::zeros(grid.rows(), grid.cols(), CV_32F), use = cv::Mat::zeros(grid.rows(), grid.cols(), CV_8U);
   b.colour = cv::Mat::zeros(grid.rows(), grid.cols(), CV_32FC3);
-  std::vector<std::vector<float>> sads(static_cast<std::size_t>(grid.count()));
   std::vector<float> paint[3];
   std::size_t seen = 0;
   for (int r = 0; r < grid.rows(); ++r) {
@@ -211,7 +214,6 @@ Result<FloorBank> capture_bank(const CaptureInput& in, const grid::CellGrid& gri
       b.colour.at<cv::Vec3f>(r, c) = {median(channel[0]), median(channel[1]), median(channel[2])};
       const cv::Mat t = b.cell_template(r, c, 1.0);
       for (const auto& im : in.images) collect_paint(im(grid.cell(r, c)), t, b.colour.at<cv::Vec3f>(r, c), paint, seen);
-      use.at<std::uint8_t>(r, c) = 1;
     }
   }
   // Paint needs a few hundred pixels' worth of evidence (1 in 500 of those
@@ -220,9 +222,15 @@ Result<FloorBank> capture_bank(const CaptureInput& in, const grid::CellGrid& gri
   if (paint[0].size() * 500 >= seen) {
     b.paint = {quantile_of(paint[0], 0.9), quantile_of(paint[1], 0.9), quantile_of(paint[2], 0.9)};
   }
+}
+
+// Each cell's cut and E (fitted), the spread of D/E and the paint fit's cut.
+void capture_expected(const CaptureInput& in, const grid::CellGrid& grid, FloorBank& b) {
+  cv::Mat raw = cv::Mat::zeros(grid.rows(), grid.cols(), CV_32F), use = cv::Mat::zeros(grid.rows(), grid.cols(), CV_8U);
+  std::vector<std::vector<float>> sads(static_cast<std::size_t>(grid.count()));
   b.cut = cv::Mat::zeros(grid.rows(), grid.cols(), CV_32F);
   for (int r = 0; r < grid.rows(); ++r) {
-    if (!in.row_has_floor[static_cast<std::size_t>(r)]) continue;
+    if (!b.row_has_floor(r)) continue;
     for (int c = 0; c < grid.cols(); ++c) {
       const cv::Mat t = b.cell_template(r, c, 1.0);
       const auto paint_colour = b.cell_paint(r, c, 1.0);
@@ -234,24 +242,34 @@ Result<FloorBank> capture_bank(const CaptureInput& in, const grid::CellGrid& gri
       }
       b.cut.at<float>(r, c) = quantile(hist, 0.999);
       raw.at<float>(r, c) = std::max(1.f, median(d));
+      use.at<std::uint8_t>(r, c) = 1;
       sads[static_cast<std::size_t>(r * grid.cols() + c)] = std::move(d);
     }
   }
   if (b.has_paint()) b.paint_cut = paint_cut(in.images, grid, b);
   b.expected_sad = fit_polynomial(raw, use, in.polynomial_degree);
-  for (int i = 0; i < grid.count(); ++i) {  // a polynomial can dip under zero far from the data
-    float& e = b.expected_sad.at<float>(i / grid.cols(), i % grid.cols());
-    if (use.at<std::uint8_t>(i / grid.cols(), i % grid.cols())) e = std::max(e, 0.5f * raw.at<float>(i / grid.cols(), i % grid.cols()));
-  }
   std::vector<float> n;
   for (int i = 0; i < grid.count(); ++i) {
-    const float e = b.expected_sad.at<float>(i / grid.cols(), i % grid.cols());
-    if (e <= 0) continue;
+    const int r = i / grid.cols(), c = i % grid.cols();
+    if (!use.at<std::uint8_t>(r, c)) continue;
+    float& e = b.expected_sad.at<float>(r, c);
+    e = std::max(e, 0.5f * raw.at<float>(r, c));  // a polynomial can dip under zero far from the data
     for (float d : sads[static_cast<std::size_t>(i)]) n.push_back(d / e);
   }
   const float mid = median(n);
   for (float& v : n) v = std::fabs(v - mid);
   b.spread = 1.4826f * median(n);
+}
+
+}  // namespace
+
+Result<FloorBank> capture_bank(const CaptureInput& in, const grid::CellGrid& grid) {
+  if (auto error = check_input(in, grid)) return *error;
+  FloorBank b;
+  b.tilt_deg = in.tilt_deg;
+  b.row_step = std::clamp(in.row_step, 1, 16);
+  capture_appearance(in, grid, b);
+  capture_expected(in, grid, b);
   return b;
 }
 
