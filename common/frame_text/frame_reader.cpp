@@ -237,6 +237,10 @@ void frame_field(Field& f, v1::Frame& frame, std::optional<ParseError>& error) {
     auto* p = frame.mutable_free_space()->mutable_interest();
     p->set_cell(f.u32(0));
     p->set_response(f.real32(1));
+    if (f.args() >= 4) {
+      p->set_label(std::string(f.name(2)));
+      p->set_label_score(f.real32(3));
+    }
   } else if (key == "motion") {
     frame.mutable_suggested_motion()->set_speed_cm_s(f.real32(0));
     frame.mutable_suggested_motion()->set_heading_deg(f.real32(1));

@@ -160,8 +160,13 @@ void frame_extras(Writer& w, const v1::Frame& f) {
   }
   if (f.has_free_space()) free_space(w, f.free_space());
   if (f.has_free_space() && f.free_space().has_interest()) {
-    w.open("interest").unsigned_integer(f.free_space().interest().cell());
-    real(w, f.free_space().interest().response(), kLengthDecimals);
+    const auto& p = f.free_space().interest();
+    w.open("interest").unsigned_integer(p.cell());
+    real(w, p.response(), kLengthDecimals);
+    if (!p.label().empty()) {
+      w.string(p.label());
+      real(w, p.label_score(), kLengthDecimals);
+    }
     w.close();
   }
   if (f.has_suggested_motion()) {

@@ -23,8 +23,8 @@ target_link_libraries(percept_eval_tracks PUBLIC percept_vision_stage percept_ca
 # The free-space stage on simulated scenes against the per-cell truth.
 add_library(percept_eval_free_space STATIC free_space_eval.cpp free_space_report.cpp free_space_draw.cpp)
 target_include_directories(percept_eval_free_space PUBLIC ${PROJECT_SOURCE_DIR}/server)
-target_link_libraries(percept_eval_free_space PUBLIC percept_freespace percept_camera
-                      PRIVATE percept_render percept_world fmt::fmt percept_warnings)
+target_link_libraries(percept_eval_free_space PUBLIC percept_freespace percept_vision_stage percept_camera
+                      PRIVATE percept_eval_scoring percept_render percept_world fmt::fmt percept_warnings)
 
 add_executable(percept-eval main.cpp colour_eval.cpp calibration_command.cpp track_eval_main.cpp free_space_command.cpp)
 target_link_libraries(percept-eval PRIVATE percept_eval_free_space percept_fusion_eval percept_eval_tracks percept_eval_scoring percept_detector percept_colour percept_dataset percept_camera percept_cli

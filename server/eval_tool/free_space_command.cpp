@@ -49,6 +49,7 @@ int free_space_main(int argc, char** argv) {
   settings::Registry registry;
   FreeSpaceEvalOptions o;
   o.config.register_all(registry);
+  o.vision.register_all(registry);
   o.intrinsics.register_all(registry, "camera.");
   o.head.register_all(registry, "head.");
   cli::StandardOptions standard;
@@ -65,6 +66,7 @@ int free_space_main(int argc, char** argv) {
        "a truth cell is free with at least this share of clear carpet and no object's footprint")
       ("model", po::value(&o.model_path)->value_name("FILE"), "score this floor model instead of capturing one")
       ("even-only", po::bool_switch(&even_only), "skip the uneven-light conditions")
+      ("no-detector", "do not run the cascade detector on the scenes for comparison")
       ("image", po::value(&image)->value_name("FILE"),
        "instead: run the stage on this one image (with --model, --tilt, --pan) and draw its grid to --out")
       ("tilt", po::value(&tilt)->default_value(tilt), "--image: the head's tilt, degrees")
@@ -84,6 +86,8 @@ int free_space_main(int argc, char** argv) {
   try {
     if (!image.empty()) return one_image(o, image, pan, tilt, out);
     o.uneven = !even_only;
+    o.compare_detector = !vm.count("no-detector");
+    if (o.compare_detector) o.vision.models_dir = vision::find_models_dir(o.vision.models_dir);
     const Progress progress = [&](const std::string& what, std::uint32_t n, std::uint32_t all) {
       if (!quiet) std::fprintf(stderr, "free-space: %s %u/%u\n", what.c_str(), n, all);
     };

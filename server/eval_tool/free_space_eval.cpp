@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <cmath>
 
 #include <opencv2/imgcodecs.hpp>
@@ -16,6 +17,7 @@
 #include "freespace/screen_to_floor.hpp"
 #include "render/floor_truth.hpp"
 #include "render/renderer.hpp"
+#include "eval_tool/box_overlap.hpp"
 #include "world/world_generator.hpp"
 
 namespace percept::eval {
@@ -82,12 +84,56 @@ void score_interest(const v1::Frame& out, const sim::RenderedFrame& f, const gri
     on_goal = on_goal || o.kind == sim::Kind::kGoal;
     on_other = on_other || (o.kind != sim::Kind::kBall && o.kind != sim::Kind::kGoal);
   }
+  const cv::Rect around(cell.x - cell.width / 2, cell.y - cell.height / 2, 2 * cell.width, 2 * cell.height);
+  const std::string& label = g.interest().label();
+  bool near_ball = false, near_goal = false;
+  for (const auto& o : f.objects) {
+    near_ball = near_ball || (o.kind == sim::Kind::kBall && (o.box & around).area() > 0);
+    near_goal = near_goal || (o.kind == sim::Kind::kGoal && (o.box & around).area() > 0);
+  }
+  c.named_ball += label == "ball";
+  c.named_ball_right += label == "ball" && near_ball;
+  c.named_goal += label == "goal";
+  c.named_goal_right += label == "goal" && near_goal;
   c.ball_found += ball && on_ball;
   c.goal_found += goal && on_goal;
   c.peaks_on_ball += on_ball;
   c.peaks_on_goal += on_goal && !on_ball;
   c.peaks_on_robot += on_other && !on_ball && !on_goal;
   c.peaks_on_nothing += !on_ball && !on_goal && !on_other;
+}
+
+// The detector's balls and goals against the truth of the scene.
+void score_detector(const v1::Frame& out, const sim::RenderedFrame& f, const grid::CellGrid& grid, CellCounts& c) {
+  const auto in_grid = [&](const cv::Rect& box) {
+    for (int i = 0; i < grid.count(); ++i) {
+      if (static_cast<unsigned char>(out.free_space().cells()[static_cast<std::size_t>(i)]) != 2 &&
+          (grid.cell(i / grid.cols(), i % grid.cols()) & box).area() > 0) return true;
+    }
+    return false;
+  };
+  const auto box_of = [](const v1::Object& o) {
+    return cv::Rect(o.box().x_px(), o.box().y_px(), o.box().width_px(), o.box().height_px());
+  };
+  bool ball = false, goal = false;  // per frame, as the peak is
+  for (const auto& t : f.objects) {
+    if ((t.kind != sim::Kind::kBall && t.kind != sim::Kind::kGoal) || t.visible_fraction < 0.5 || !in_grid(t.box)) continue;
+    const v1::ObjectKind kind = t.kind == sim::Kind::kBall ? v1::BALL : v1::GOAL;
+    bool found = false;
+    for (const auto& o : out.objects()) found = found || (o.kind() == kind && iou(box_of(o), t.box) >= 0.5);
+    (t.kind == sim::Kind::kBall ? ball : goal) |= found;
+  }
+  c.detector_ball_found += ball;
+  c.detector_goal_found += goal;
+  for (const auto& o : out.objects()) {
+    if (o.kind() != v1::BALL && o.kind() != v1::GOAL) continue;
+    bool real = false;
+    for (const auto& t : f.objects) {
+      const bool same = (o.kind() == v1::BALL) == (t.kind == sim::Kind::kBall) && (t.kind == sim::Kind::kBall || t.kind == sim::Kind::kGoal);
+      real = real || (same && iou(box_of(o), t.box) >= 0.5);
+    }
+    c.detector_false += !real;
+  }
 }
 
 void score(const v1::Frame& out, const sim::FloorCellTruth& t, double min_clear, CellCounts& c) {
@@ -122,11 +168,38 @@ pipeline::FrameContext context_of(const sim::RenderedFrame& f, std::uint64_t num
   return ctx;
 }
 
-ConditionResult run_condition(const FreeSpaceEvalOptions& o, const FloorModel& model, double lux, bool uneven,
-                              std::uint64_t seed) {
+// Templates of the ball and the goal from several positions (3.8): crops of
+// whole balls and goals in views of their own seed.
+freespace::Reassurance sim_templates(const FreeSpaceEvalOptions& o) {
+  const sim::Renderer renderer = make_renderer(o);
+  freespace::Reassurance r;
+  int balls = 0, goals = 0;
+  sim::RandomWorldOptions wo;
+  wo.goal_view_probability = 0.5;
+  for (std::uint32_t i = 0; i < 400 && (balls < 8 || goals < 4); ++i) {
+    const std::uint64_t s = sim::dataset_image_seed(o.capture_seed + 1, i);
+    const sim::RenderedFrame f = renderer.render(sim::random_world(s, wo), {}, s);
+    for (const auto& t : f.objects) {
+      const bool ball = t.kind == sim::Kind::kBall && t.visible_fraction >= 0.99 && t.box.height >= 10 && balls < 8;
+      const bool goal = t.kind == sim::Kind::kGoal && t.visible_fraction >= 0.9 && t.box.height >= 10 && goals < 4;
+      if (!ball && !goal) continue;
+      const cv::Rect crop = cv::Rect(t.box.x - t.box.width / 4, t.box.y - t.box.height / 4, t.box.width * 3 / 2,
+                                     t.box.height * 3 / 2) & cv::Rect(0, 0, f.image.cols, f.image.rows);
+      r.add(ball ? "ball" : "goal", f.image(crop).clone());
+      (ball ? balls : goals)++;
+    }
+  }
+  return r;
+}
+
+ConditionResult run_condition(const FreeSpaceEvalOptions& o, const FloorModel& model, const freespace::Reassurance& named,
+                              double lux, bool uneven, std::uint64_t seed) {
   const sim::Renderer renderer = make_renderer(o);
   const grid::CellGrid grid = make_grid(o);
   freespace::FreeSpaceStage stage(o.config, model, o.intrinsics, o.head, "");
+  stage.set_reassurance(named);
+  std::unique_ptr<vision::VisionStage> detector;
+  if (o.compare_detector) detector = std::make_unique<vision::VisionStage>(o.vision, o.intrinsics, o.head);
   ConditionResult r;
   r.name = std::to_string(static_cast<int>(lux)) + (uneven ? " lux, uneven" : " lux");
   for (std::uint32_t i = 0; i < o.images; ++i) {
@@ -144,6 +217,10 @@ ConditionResult run_condition(const FreeSpaceEvalOptions& o, const FloorModel& m
     r.counts.stage_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     score(ctx.out, truth, o.min_clear, r.counts);
     score_interest(ctx.out, f, grid, r.counts);
+    if (detector) {
+      detector->process(ctx);
+      score_detector(ctx.out, f, grid, r.counts);
+    }
   }
   return r;
 }
@@ -288,6 +365,10 @@ void CellCounts::add(const CellCounts& o) {
   footprint_cells += o.footprint_cells, footprint_cells_free += o.footprint_cells_free;
   stage_ms += o.stage_ms;
   ball_frames += o.ball_frames, ball_found += o.ball_found, goal_frames += o.goal_frames, goal_found += o.goal_found;
+  named_ball += o.named_ball, named_ball_right += o.named_ball_right, named_goal += o.named_goal;
+  named_goal_right += o.named_goal_right;
+  detector_ball_found += o.detector_ball_found, detector_goal_found += o.detector_goal_found;
+  detector_false += o.detector_false;
   peaks += o.peaks, peaks_on_ball += o.peaks_on_ball, peaks_on_goal += o.peaks_on_goal;
   peaks_on_robot += o.peaks_on_robot, peaks_on_nothing += o.peaks_on_nothing;
 }
@@ -299,6 +380,7 @@ FloorModel capture_sim_floor_model(const FreeSpaceEvalOptions& o, const Progress
 FreeSpaceEvalResult run_free_space_eval(const FreeSpaceEvalOptions& o, const Progress& progress) {
   FreeSpaceEvalResult r;
   r.screen_to_floor = screen_to_floor_rows(o);
+  const freespace::Reassurance named = sim_templates(o);
   std::vector<bool> light_kinds{false};
   if (o.uneven) light_kinds.push_back(true);
   std::uint64_t condition = 0;
@@ -314,7 +396,7 @@ FreeSpaceEvalResult run_free_space_eval(const FreeSpaceEvalOptions& o, const Pro
     r.banks = model.banks.size();
     if (!uneven) normalisation(o, model, r);
     for (double lux : o.lux) {
-      r.conditions.push_back(run_condition(o, model, lux, uneven, o.seed * 1000 + condition++));
+      r.conditions.push_back(run_condition(o, model, named, lux, uneven, o.seed * 1000 + condition++));
       r.all.add(r.conditions.back().counts);
       if (progress) progress("scenes", static_cast<std::uint32_t>(r.conditions.size()),
                              static_cast<std::uint32_t>(o.lux.size() * light_kinds.size()));

@@ -15,6 +15,7 @@
 #include "camera/head_geometry.hpp"
 #include "freespace/floor_model.hpp"
 #include "freespace/free_space_config.hpp"
+#include "vision/stage/vision_stage.hpp"
 
 namespace percept::eval {
 
@@ -29,6 +30,8 @@ struct FreeSpaceEvalOptions {
   double min_clear = 0.99;          // a truth cell is free with this share of clear carpet and no footprint
   std::string model_path;           // a floor model file instead of capturing one
   freespace::FreeSpaceConfig config;
+  vision::VisionConfig vision;      // the cascade detector run on the same scenes, for comparison
+  bool compare_detector = true;
   camera::Intrinsics intrinsics;
   camera::HeadGeometry head;
 };
@@ -43,6 +46,12 @@ struct CellCounts {
   // evaluated grid, peaks on it, and peaks on each kind of thing.
   std::uint64_t ball_frames = 0, ball_found = 0, goal_frames = 0, goal_found = 0;
   std::uint64_t peaks = 0, peaks_on_ball = 0, peaks_on_goal = 0, peaks_on_robot = 0, peaks_on_nothing = 0;
+  // The reassurance's names for the peak (3.8): right (an object of that
+  // kind within half a cell of the peak cell) or wrong.
+  std::uint64_t named_ball = 0, named_ball_right = 0, named_goal = 0, named_goal_right = 0;
+  // The cascade detector on the same scenes: the ball / goal found (IoU >= 0.5),
+  // and balls and goals it reported where there was none.
+  std::uint64_t detector_ball_found = 0, detector_goal_found = 0, detector_false = 0;
 
   void add(const CellCounts& o);
 };

@@ -61,6 +61,16 @@ std::string free_space_table(const FreeSpaceEvalResult& r, const FreeSpaceEvalOp
                    pct(a.ball_found, a.ball_frames), a.ball_frames, pct(a.goal_found, a.goal_frames), a.goal_frames, a.peaks,
                    pct(a.peaks_on_ball, a.peaks), pct(a.peaks_on_goal, a.peaks), pct(a.peaks_on_robot, a.peaks),
                    pct(a.peaks_on_nothing, a.peaks), a.frames ? static_cast<double>(a.peaks_on_nothing) / static_cast<double>(a.frames) : 0.0);
+  s << fmt::format("reassurance (3.8, 8 ball and 4 goal templates): the peak named a ball {} times, {:.1f} % of them "
+                   "right; a goal {} times, {:.1f} % right; the ball named at the peak in {:.1f} % of the frames with a ball "
+                   "in the grid\n", a.named_ball, pct(a.named_ball_right, a.named_ball), a.named_goal,
+                   pct(a.named_goal_right, a.named_goal), pct(a.named_ball_right, a.ball_frames));
+  if (o.compare_detector) {
+    s << fmt::format("the cascade detector on the same scenes: the ball found (IoU >= 0.5) in {:.1f} % of those frames, "
+                     "the goal in {:.1f} %; {:.3f} false balls or goals a frame\n",
+                     pct(a.detector_ball_found, a.ball_frames), pct(a.detector_goal_found, a.goal_frames),
+                     a.frames ? static_cast<double>(a.detector_false) / static_cast<double>(a.frames) : 0.0);
+  }
   s << fmt::format("\nclear floor (Fig. 3b-c): the pattern over the cells (each cell's median over 12 views), its robust "
                    "spread (1.4826 MAD over the median): the paper's D against the row's template {:.3f}; D against the "
                    "template brought to each cell's colour {:.3f}; the floor D over E {:.3f}\n\n",

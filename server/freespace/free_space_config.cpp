@@ -37,6 +37,11 @@ void FreeSpaceConfig::register_all(settings::Registry& r) {
   r.add("free_space.max_speed_cm_s", &max_speed_cm_s, "suggested speed with the whole centre column free (eq. 4)");
   r.add("free_space.interest_min", &interest_min,
         "the interest operator's response (eq. 6 over D/E; a cell of 1.5 among clear floor gives 4) a peak needs");
+  r.add("free_space.reassurance_dir", &reassurance_dir,
+        "a folder of LABEL_N.png templates (ball_1.png, goal_1.png ...) matched at the interest peak to name it; "
+        "a relative path is in the models folder; empty: none");
+  r.add("free_space.reassurance_min_score", &reassurance_min_score,
+        "the normalised correlation (-1..1) a template needs to name the peak");
   r.add("free_space.voting.frames", &voting.frames, "frames the suggested motion is voted over (1: no filter)");
   r.add("free_space.voting.sector_deg", &voting.sector_deg, "headings within one sector of this width vote alike");
 }

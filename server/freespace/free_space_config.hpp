@@ -26,6 +26,8 @@ struct FreeSpaceConfig {
   LightingSettings lighting;
   double max_speed_cm_s = 50;           // eq. 4's max_speed
   double interest_min = 4;              // eq. 6's response a peak needs
+  std::string reassurance_dir;          // LABEL_N.png templates matched at the peak; "" : none
+  double reassurance_min_score = 0.6;   // the normalised correlation a label needs
   VotingSettings voting;
 
   void register_all(settings::Registry& registry);

@@ -78,6 +78,14 @@ void FreeSpaceStage::capture(const pipeline::FrameContext& ctx) {
   }
 }
 
+void FreeSpaceStage::recognise(const cv::Mat& image) {
+  recognised_.reset();
+  if (!interest_ || reassurance_.size() == 0) return;
+  const cv::Rect cell = grid_.cell(interest_->cell / grid_.cols(), interest_->cell % grid_.cols());
+  const cv::Rect around(cell.x - cell.width / 2, cell.y - cell.height / 2, 2 * cell.width, 2 * cell.height);  // half a cell round it
+  recognised_ = reassurance_.check(image, around, config_.reassurance_min_score);
+}
+
 void FreeSpaceStage::evaluate(pipeline::FrameContext& ctx, const FloorBank& bank, const std::vector<Cell>& last) {
   last_match_ = matcher_.match(ctx.camera.image, bank, grid_, last, config_.threshold.cut_margin);
   if (last_match_.held) ++held_;
@@ -94,6 +102,7 @@ void FreeSpaceStage::evaluate(pipeline::FrameContext& ctx, const FloorBank& bank
   }
   ++evaluated_;
   interest_ = interest_peak(last_match_.normalised, grid_.rows(), grid_.cols(), config_.interest_min);
+  recognise(ctx.camera.image);
   const Motion m = voting_.push(motion_from_cells(cells_, grid_.rows(), grid_.cols(), config_.max_speed_cm_s,
                                                   [&](int col) { return column_heading(col, ctx); }));
   auto* sm = ctx.out.mutable_suggested_motion();
@@ -113,6 +122,10 @@ void FreeSpaceStage::write_grid(v1::Frame& out) const {
   if (interest_) {
     g->mutable_interest()->set_cell(static_cast<std::uint32_t>(interest_->cell));
     g->mutable_interest()->set_response(static_cast<float>(interest_->response));
+    if (recognised_) {
+      g->mutable_interest()->set_label(recognised_->label);
+      g->mutable_interest()->set_label_score(static_cast<float>(recognised_->score));
+    }
   }
 }
 
@@ -120,6 +133,7 @@ void FreeSpaceStage::process(pipeline::FrameContext& ctx) {
   ++frames_;
   const std::vector<Cell> last = std::move(cells_);
   interest_.reset();
+  recognised_.reset();
   cells_.assign(static_cast<std::size_t>(grid_.count()), Cell::kUnknown);
   const cv::Mat& image = ctx.camera.image;
   if (image.type() != CV_8UC3 || image.size() != grid_.image()) {

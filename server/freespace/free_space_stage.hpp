@@ -20,6 +20,7 @@
 #include "freespace/floor_matcher.hpp"
 #include "freespace/floor_model.hpp"
 #include "freespace/interest.hpp"
+#include "freespace/reassurance.hpp"
 #include "freespace/free_space_config.hpp"
 #include "pipeline/stage.hpp"
 
@@ -47,6 +48,8 @@ class FreeSpaceStage final : public pipeline::Stage {
   std::string name() const override { return "free_space"; }
   void process(pipeline::FrameContext& context) override;
 
+  // Templates matched at the interest peak (3.8); before the first frame.
+  void set_reassurance(Reassurance r) { reassurance_ = std::move(r); }
   // Thread-safe: the next capture_frames images become a bank.
   void request_capture() { capture_requested_ = true; }
   FreeSpaceFigures figures() const;
@@ -60,6 +63,7 @@ class FreeSpaceStage final : public pipeline::Stage {
   void evaluate(pipeline::FrameContext& context, const FloorBank& bank, const std::vector<Cell>& last);
   double column_heading(int column, const pipeline::FrameContext& context) const;
   void write_grid(v1::Frame& out) const;
+  void recognise(const cv::Mat& image);
 
   FreeSpaceConfig config_;
   FloorModel model_;
@@ -72,6 +76,8 @@ class FreeSpaceStage final : public pipeline::Stage {
   std::vector<Cell> cells_;
   MatchResult last_match_;
   std::optional<InterestPeak> interest_;
+  Reassurance reassurance_;
+  std::optional<Recognised> recognised_;
   std::atomic<bool> capture_requested_{false};
   std::vector<cv::Mat> capture_images_;
   double capture_tilt_ = 0;

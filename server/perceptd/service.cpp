@@ -116,6 +116,13 @@ class Running {
     }
     auto f = std::make_unique<freespace::FreeSpaceStage>(fs, std::move(model), sources_.intrinsics(), config_.head,
                                                           path.string());
+    if (!fs.reassurance_dir.empty()) {
+      std::filesystem::path dir(fs.reassurance_dir);
+      if (dir.is_relative()) dir = std::filesystem::path(vision_->models_dir()) / dir;
+      auto r = freespace::Reassurance::load(dir.string());
+      if (!r) throw std::runtime_error(r.error().message);
+      f->set_reassurance(std::move(r).value());
+    }
     free_space_ = f.get();
     if (fs.capture_at_start) f->request_capture();
     stages_.add(std::move(f), true);

@@ -83,7 +83,7 @@ endif()
 # Calibration: its methods, training, stage and scoring.
 add_executable(percept_freespace_tests freespace/sad_test.cpp freespace/classify_motion_test.cpp
                freespace/floor_model_test.cpp freespace/stage_scene_test.cpp freespace/screen_to_floor_test.cpp
-               freespace/interest_test.cpp)
+               freespace/interest_test.cpp freespace/reassurance_test.cpp)
 target_link_libraries(percept_freespace_tests PRIVATE percept_freespace percept_render percept_world percept_opencv
                       GTest::gtest_main percept_warnings)
 gtest_discover_tests(percept_freespace_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
