@@ -3,9 +3,10 @@
 // goal-seeking behaviour looks for (the ball, the goal), each recorded from
 // several positions, matched around the interest operator's peak, so the
 // behaviour knows what it is looking at. Each template is tried at the
-// scales that fit the region (from half to twice its size, steps of a
-// quarter octave), by normalised cross-correlation (cv::TM_CCOEFF_NORMED);
-// the best match at or over `min_score` names the peak.
+// scales that fit the region (from half to twice its size, steps of half an
+// octave), by normalised cross-correlation (cv::TM_CCOEFF_NORMED) on the
+// region shrunk until the template is at most 24 px long (a milliseconds'
+// work, not tens); the best match at or over `min_score` names the peak.
 
 #include <optional>
 #include <string>
