@@ -271,6 +271,10 @@ free_space:
   max_speed_cm_s: 50
   # the interest operator's response (eq. 6 over D/E; a cell of 1.5 among clear floor gives 4) a peak needs [number, default 4]
   interest_min: 4
+  # a folder of LABEL_N.png templates (ball_1.png, goal_1.png ...) matched at the interest peak to name it; a relative path is in the models folder; empty: none [string, default ""]
+  reassurance_dir: ""
+  # the normalised correlation (-1..1) a template needs to name the peak [number, default 0.6]
+  reassurance_min_score: 0.6
   voting:
     # frames the suggested motion is voted over (1: no filter) [non-negative integer, default 5]
     frames: 5
