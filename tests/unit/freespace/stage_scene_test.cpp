@@ -16,6 +16,10 @@ namespace {
 
 constexpr double kTilt = 36;
 
+// Small images: the suite renders some 60 frames, and a sanitizer makes
+// rendering ten to a hundred times slower.
+camera::Intrinsics small() { return camera::Intrinsics{}.resized(320, 240); }
+
 pipeline::FrameContext frame_of(const sim::RenderedFrame& f) {
   pipeline::FrameContext ctx;
   ctx.camera.image = f.image;
@@ -26,10 +30,11 @@ pipeline::FrameContext frame_of(const sim::RenderedFrame& f) {
 class FreeSpaceScenes : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    renderer_ = new sim::Renderer(camera::Intrinsics{}, camera::HeadGeometry{}, sim::FieldSpec{});
+    renderer_ = new sim::Renderer(small(), camera::HeadGeometry{}, sim::FieldSpec{});
     FreeSpaceConfig config;
     config.capture_frames = 6;
-    stage_ = new FreeSpaceStage(config, FloorModel{}, camera::Intrinsics{}, camera::HeadGeometry{}, "");
+    config.lighting.relock_frames = 10;
+    stage_ = new FreeSpaceStage(config, FloorModel{}, small(), camera::HeadGeometry{}, "");
     stage_->request_capture();
     for (std::uint64_t i = 0; i < config.capture_frames; ++i) {
       auto ctx = frame_of(renderer_->render(sim::clear_floor_world(100 + i, kTilt), {}, i));
@@ -101,19 +106,19 @@ TEST_F(FreeSpaceScenes, ASlowLightRampIsFollowedAndASuddenStepIsNotUntilItLasts)
   const sim::World w = sim::clear_floor_world(7, kTilt);
   sim::RenderOptions light;
   std::uint64_t held = stage_->figures().lighting_held;
-  for (int i = 0; i < 20; ++i) {  // 780 -> 700 lux over 20 frames
-    light.lux = 780 - 4.0 * i;
+  for (int i = 0; i < 10; ++i) {  // 780 -> 700 lux over 10 frames
+    light.lux = 780 - 8.0 * i;
     const std::string cells = cells_of(w, light);
     EXPECT_GE(std::count(cells.begin(), cells.end(), 1), 40) << "frame " << i;
   }
   EXPECT_EQ(stage_->figures().lighting_held, held);
   light.lux = 450;  // at once: 10 % darker
   const std::uint64_t relocks = stage_->figures().relocks;
-  for (int i = 0; i < 10; ++i) cells_of(w, light);
-  EXPECT_EQ(stage_->figures().lighting_held, held + 10);
+  for (int i = 0; i < 5; ++i) cells_of(w, light);
+  EXPECT_EQ(stage_->figures().lighting_held, held + 5);
   EXPECT_EQ(stage_->figures().relocks, relocks);
   std::string cells;
-  for (int i = 0; i < 25; ++i) cells = cells_of(w, light);  // 30 frames stuck: taken afresh
+  for (int i = 0; i < 6; ++i) cells = cells_of(w, light);  // 10 frames stuck (relock_frames): taken afresh
   EXPECT_EQ(stage_->figures().relocks, relocks + 1);
   EXPECT_GE(std::count(cells.begin(), cells.end(), 1), 40);
 }
@@ -122,7 +127,7 @@ TEST_F(FreeSpaceScenes, ACaptureIsSavedAndReadBack) {
   const auto path = std::filesystem::temp_directory_path() / "percept_stage_floor.percept";
   FreeSpaceConfig config;
   config.capture_frames = 2;
-  FreeSpaceStage s(config, FloorModel{}, camera::Intrinsics{}, camera::HeadGeometry{}, path.string());
+  FreeSpaceStage s(config, FloorModel{}, small(), camera::HeadGeometry{}, path.string());
   s.request_capture();
   for (std::uint64_t i = 0; i < 2; ++i) {
     auto ctx = frame_of(renderer_->render(sim::clear_floor_world(200 + i, 44), {}, i));
