@@ -174,6 +174,8 @@ void Client::Impl::restore_subscription() {
     fail(reply.error());
   } else if (renewal) {
     ++stats.renewals;
+  } else {
+    pending.clear();  // a new connection's frames before the ack had the default subscription
   }
 }
 
@@ -191,14 +193,19 @@ Result<v1::Hello> Client::connect(Duration timeout) {
 bool Client::connected() const { return impl_->connection.is_open(); }
 const v1::Hello& Client::hello() const { return impl_->hello; }
 
+// Frames that came before a subscription's ack were sent for the one before it: dropped.
 Result<v1::Ack> Client::subscribe(const v1::Subscribe& subscription) {
   impl_->standing = subscribe_command(subscription);
-  return expect_ack(impl_->exchange(*impl_->standing), "subscribe");
+  auto ack = expect_ack(impl_->exchange(*impl_->standing), "subscribe");
+  if (ack) impl_->pending.clear();
+  return ack;
 }
 
 Result<v1::Ack> Client::unsubscribe() {
   impl_->standing = unsubscribe_command();
-  return expect_ack(impl_->exchange(*impl_->standing), "unsubscribe");
+  auto ack = expect_ack(impl_->exchange(*impl_->standing), "unsubscribe");
+  if (ack) impl_->pending.clear();
+  return ack;
 }
 
 Result<v1::Ack> Client::head(double pan_deg, double tilt_deg, std::string_view token) {

@@ -70,9 +70,11 @@ class Client {
   const v1::Hello& hello() const;
 
   // Each sends one command and waits for its reply; frames that arrive
-  // meanwhile are kept for next_frame(). An error perceptd sends (code and
-  // message) comes back as the error. subscribe/unsubscribe stand: they are
-  // sent again after a reconnect; a UDP subscription is renewed by next_*().
+  // meanwhile are kept for next_frame(), but for subscribe and unsubscribe,
+  // whose frames before the ack were sent for the subscription before. An
+  // error perceptd sends (code and message) comes back as the error.
+  // subscribe/unsubscribe stand: they are sent again after a reconnect; a UDP
+  // subscription is renewed by next_*().
   Result<v1::Ack> subscribe(const v1::Subscribe& subscription);
   Result<v1::Ack> unsubscribe();
   Result<v1::Ack> head(double pan_deg, double tilt_deg, std::string_view token = {});
