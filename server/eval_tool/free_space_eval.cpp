@@ -57,16 +57,19 @@ FloorModel capture_model(const FreeSpaceEvalOptions& o, bool uneven, const Progr
   return model;
 }
 
+// The box overlaps a cell the stage evaluated (not unknown).
+bool in_evaluated_grid(const v1::FreeSpaceGrid& g, const grid::CellGrid& grid, const cv::Rect& box) {
+  for (int i = 0; i < grid.count() && i < static_cast<int>(g.cells().size()); ++i) {
+    if (static_cast<unsigned char>(g.cells()[static_cast<std::size_t>(i)]) != 2 &&
+        (grid.cell(i / grid.cols(), i % grid.cols()) & box).area() > 0) return true;
+  }
+  return false;
+}
+
 // Where the interest operator's peak fell: on the ball, a goal, a robot or obstacle, or nothing.
 void score_interest(const v1::Frame& out, const sim::RenderedFrame& f, const grid::CellGrid& grid, CellCounts& c) {
   const auto& g = out.free_space();
-  const auto in_grid = [&](const cv::Rect& box) {
-    for (int i = 0; i < grid.count(); ++i) {
-      if (static_cast<unsigned char>(g.cells()[static_cast<std::size_t>(i)]) != 2 &&
-          (grid.cell(i / grid.cols(), i % grid.cols()) & box).area() > 0) return true;
-    }
-    return false;
-  };
+  const auto in_grid = [&](const cv::Rect& box) { return in_evaluated_grid(g, grid, box); };
   bool ball = false, goal = false;
   for (const auto& o : f.objects) {
     ball = ball || (o.kind == sim::Kind::kBall && o.visible_fraction >= 0.5 && in_grid(o.box));
@@ -105,13 +108,7 @@ void score_interest(const v1::Frame& out, const sim::RenderedFrame& f, const gri
 
 // The detector's balls and goals against the truth of the scene.
 void score_detector(const v1::Frame& out, const sim::RenderedFrame& f, const grid::CellGrid& grid, CellCounts& c) {
-  const auto in_grid = [&](const cv::Rect& box) {
-    for (int i = 0; i < grid.count(); ++i) {
-      if (static_cast<unsigned char>(out.free_space().cells()[static_cast<std::size_t>(i)]) != 2 &&
-          (grid.cell(i / grid.cols(), i % grid.cols()) & box).area() > 0) return true;
-    }
-    return false;
-  };
+  const auto in_grid = [&](const cv::Rect& box) { return in_evaluated_grid(out.free_space(), grid, box); };
   const auto box_of = [](const v1::Object& o) {
     return cv::Rect(o.box().x_px(), o.box().y_px(), o.box().width_px(), o.box().height_px());
   };
